@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.20)
+project(quadgrasp VERSION 0.1.0 LANGUAGES CXX)
+
+# One switch per room: a bare-metal build takes core/ and hal/ only.
+option(QUADGRASP_BUILD_PORTS "Build ports/ (host and SocketCAN) and the programs" ON)
+option(QUADGRASP_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(QUADGRASP_BUILD_BENCH "Build bench/" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Same image, same grasp on every target: no fused multiply-add contraction and no
+# fast-math anywhere (docs/determinism.md).
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math)
+
+add_subdirectory(core)
+add_subdirectory(hal)
+if(QUADGRASP_BUILD_PORTS)
+  add_subdirectory(ports)
+endif()
+if(QUADGRASP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(QUADGRASP_BUILD_BENCH AND QUADGRASP_BUILD_PORTS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# bench/: timing and memory figures. Targets live here, never in unit tests.

@@ -1,0 +1,36 @@
+#pragma once
+// Stage 3: the paper's boundary image ("final image", Fig. 2): background 0, interior 255, and
+// each boundary pixel holding its gradient orientation theta in [0, pi) as grey 1..254.
+// Alongside it, the list of boundary pixels the quadtree partitions.
+#include <cstdint>
+
+#include "quadgrasp/config.hpp"
+#include "quadgrasp/image_view.hpp"
+#include "quadgrasp/plan_result.hpp"
+
+namespace quadgrasp {
+
+struct BoundaryPixel {
+  std::uint16_t x;
+  std::uint16_t y;
+  std::uint8_t grey;  // orientation code, 1..254
+};
+
+struct BoundaryList {
+  BoundaryPixel pixels[kMaxBoundaryPixels];
+  std::uint32_t count;
+};
+
+constexpr int kOrientationLevels = 254;  // grey 1..254
+
+// Orientation code of a gradient direction; (gx, gy) need not be normalised, must not be 0,0.
+std::uint8_t orientation_grey(float gx, float gy);
+// theta in [0, pi) that a grey level 1..254 stands for (its bin centre).
+float grey_orientation(std::uint8_t grey);
+
+// A part pixel is on the boundary when one of its 4-neighbours is not part (or off-frame).
+// Writes `boundary_image` from `part_mask` (segmentation.hpp values) and lists the boundary.
+void encode_boundary(const ImageView& part_mask, const PartSummary& part,
+                     const MutableImageView& boundary_image, BoundaryList& boundary);
+
+}  // namespace quadgrasp

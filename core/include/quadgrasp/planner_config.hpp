@@ -1,0 +1,64 @@
+#pragma once
+// Everything a caller can tune, with defaults that suit a 640x480 frame and the development
+// gripper (160 px opening, 24 x 12 px fingers). validate() says whether a config is usable.
+#include <cstdint>
+
+#include "quadgrasp/config.hpp"
+#include "quadgrasp/status.hpp"
+
+namespace quadgrasp {
+
+enum class Polarity : std::uint8_t {
+  Auto,          // from the frame border: a border brighter than the threshold means a dark part
+  PartBrighter,  // part above the threshold (back-lit silhouettes, bright parts on black)
+  PartDarker,    // part below the threshold (dark parts on a light table)
+};
+
+enum class ThresholdMode : std::uint8_t {
+  Otsu,   // Otsu's threshold of the frame's histogram; binary 0/x frames use "non-zero"
+  Fixed,  // SegmentationConfig::fixed_threshold
+};
+
+struct SegmentationConfig {
+  ThresholdMode threshold_mode = ThresholdMode::Otsu;
+  std::uint8_t fixed_threshold = 128;  // part pixels are those > threshold (after polarity)
+  Polarity polarity = Polarity::Auto;
+  // Components smaller than this are specks: neither the part nor an obstacle.
+  std::uint32_t min_part_area_px = 10;
+};
+
+// A parallel-jaw gripper seen from above, in pixels of the frame.
+struct GripperModel {
+  float max_opening_px = 160.0f;  // widest jaw opening
+  float finger_width_px = 24.0f;  // finger extent across the grasp axis
+  float finger_depth_px = 12.0f;  // finger extent along the grasp axis
+  float clearance_px = 2.0f;      // extra opening beyond each contact while approaching
+};
+
+// Weights of the paper's cost c = a*sigma_theta + b*|theta1-theta2| + c*d_cm over features
+// that are each normalised so that 1.0 is a marginally stable grasp (docs/algorithm.md).
+struct CostWeights {
+  float curvature = 0.35f;
+  float parallelism = 0.35f;
+  float center_distance = 0.30f;
+};
+
+struct PlannerConfig {
+  SegmentationConfig segmentation;
+  GripperModel gripper;
+  CostWeights weights;
+  float acceptance_bound = 0.7f;      // the paper's upper bound on an acceptable cost
+  float friction_coefficient = 0.5f;  // mu: the axis must lie within atan(mu) of both normals
+  float cone_margin_deg = 4.0f;       // kept inside the cone, for normal-estimation error
+  float collision_tolerance = 0.004f; // share of a finger's samples allowed on part pixels
+  float contact_band_px = 1.5f;       // finger band at the contact not checked for collision
+  int max_level = 10;                 // deepest quadtree level searched (1 = bounding box)
+  bool early_stopping = true;         // stop at the first level with a grasp (the paper)
+  int alternatives = kMaxAlternatives;// how many runner-up grasps to return, <= kMaxAlternatives
+};
+
+// Status::Ok, or Status::InvalidConfig when a value is out of range (negative sizes, weights,
+// a bound <= 0, max_level outside 1..kMaxLevels, ...).
+Status validate(const PlannerConfig& config);
+
+}  // namespace quadgrasp

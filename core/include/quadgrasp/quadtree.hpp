@@ -1,0 +1,39 @@
+#pragma once
+// Stage 4: the paper's quadtree over the part's boundary, breadth first, in a fixed node pool.
+// Each window owns a contiguous range of the boundary list, so splitting a window only
+// partitions its own range: a level costs time proportional to the boundary, not the frame.
+#include <cstdint>
+
+#include "quadgrasp/boundary_image.hpp"
+#include "quadgrasp/config.hpp"
+#include "quadgrasp/plan_result.hpp"
+
+namespace quadgrasp {
+
+struct QuadWindow {
+  std::uint16_t x0, y0, x1, y1;  // pixel bounds, [x0, x1) x [y0, y1)
+  std::uint32_t begin, end;      // its boundary pixels: BoundaryList::pixels[begin, end)
+  std::uint8_t level;            // 1 = the part's bounding box
+};
+
+struct NodePool {
+  QuadWindow nodes[kMaxNodes];
+  std::uint32_t count;
+};
+
+// Level 1: the part's bounding box, holding the whole boundary. Resets the pool.
+void quadtree_start(NodePool& pool, const BoundaryList& boundary, const PartSummary& part);
+
+// Splits windows pool.nodes[level_begin, level_end) into their quadrants, keeping only quadrants
+// that hold boundary, appended to the pool (the next level). Windows of 1 px side are not split.
+// Returns false when the pool filled up: the children that fitted are kept, the rest are not.
+bool quadtree_expand(NodePool& pool, BoundaryList& boundary, std::uint32_t level_begin,
+                     std::uint32_t level_end);
+
+// Candidate first contacts of a window: where its vertical midline (x = centre column) and
+// horizontal midline (y = centre row) cross the boundary, one pixel per crossing (the middle
+// of a run of boundary pixels along the midline). Returns how many were written to `out`.
+int midline_contacts(const BoundaryList& boundary, const QuadWindow& window,
+                     BoundaryPixel* out, int capacity);
+
+}  // namespace quadgrasp
