@@ -2,11 +2,18 @@
 # no RTTI, no iostreams, no OS. Nothing here includes from hal/ or ports/.
 add_library(quadgrasp_core STATIC
   src/status.cpp
+  src/planner_config.cpp
+  src/deterministic_math.cpp
   src/segmentation.cpp
-  src/boundary_image.cpp
   src/surface_normal.cpp
+  src/boundary_image.cpp
   src/quadtree.cpp
-  src/grasp_feasibility.cpp
+  src/orientation_spread.cpp
+  src/opposite_contact_search.cpp
+  src/finger_collision.cpp
+  src/grasp_cost.cpp
+  src/plan_preparation.cpp
+  src/candidate_evaluation.cpp
   src/planner.cpp
   src/exhaustive_planner.cpp
 )

@@ -1,0 +1,81 @@
+#include "quadgrasp/boundary_image.hpp"
+
+#include <cstring>
+
+#include "quadgrasp/deterministic_math.hpp"
+#include "quadgrasp/segmentation.hpp"
+#include "quadgrasp/surface_normal.hpp"
+
+namespace quadgrasp {
+namespace {
+
+bool is_part(const ImageView& mask, int x, int y) {
+  return mask.contains(x, y) && mask.at(x, y) == kMaskPart;
+}
+
+bool on_boundary(const ImageView& mask, int x, int y) {
+  return !is_part(mask, x - 1, y) || !is_part(mask, x + 1, y) || !is_part(mask, x, y - 1) ||
+         !is_part(mask, x, y + 1);
+}
+
+struct DirectionTable {
+  float cos_theta[256];
+  float sin_theta[256];
+  constexpr DirectionTable() : cos_theta(), sin_theta() {
+    for (int g = 1; g <= kOrientationLevels; ++g) {
+      const double centred = (g - 0.5) * kPi / kOrientationLevels - kPi / 2;  // |.| < pi/2
+      cos_theta[g] = static_cast<float>(-constexpr_math::sin(centred));
+      sin_theta[g] = static_cast<float>(constexpr_math::cos(centred));
+    }
+  }
+};
+
+constexpr DirectionTable kDirections{};
+
+}  // namespace
+
+Point2f grey_direction(std::uint8_t grey) {
+  return {kDirections.cos_theta[grey], kDirections.sin_theta[grey]};
+}
+
+std::uint8_t orientation_grey(float gx, float gy) {
+  // The gradient's line, not its sense: theta and theta + pi are one orientation.
+  float theta = deterministic_atan2(gy, gx);
+  const float pi = static_cast<float>(kPi);
+  if (theta < 0) theta += pi;
+  if (theta >= pi) theta -= pi;
+  int bin = static_cast<int>(theta * (kOrientationLevels / pi));
+  if (bin >= kOrientationLevels) bin = kOrientationLevels - 1;
+  return static_cast<std::uint8_t>(1 + bin);
+}
+
+float grey_orientation(std::uint8_t grey) {
+  return (static_cast<float>(grey) - 0.5f) * static_cast<float>(kPi / kOrientationLevels);
+}
+
+void encode_boundary(const ImageView& mask, const PartSummary& part,
+                     const MutableImageView& out, BoundaryList& boundary) {
+  boundary.count = 0;
+  for (int y = 0; y < mask.height; ++y) {
+    std::uint8_t* row = out.row(y);
+    std::memset(row, 0, static_cast<std::size_t>(mask.width));
+    if (y < part.min_y || y > part.max_y) continue;
+    for (int x = part.min_x; x <= part.max_x; ++x) {
+      if (mask.at(x, y) != kMaskPart) continue;
+      if (!on_boundary(mask, x, y)) {
+        row[x] = 255;
+        continue;
+      }
+      Point2f normal;
+      // A one-pixel sliver can have no defined normal; it is still boundary, with any code.
+      const std::uint8_t grey =
+          inward_normal(mask, float(x), float(y), normal) ? orientation_grey(normal.x, normal.y)
+                                                          : std::uint8_t(1);
+      row[x] = grey;
+      boundary.pixels[boundary.count++] = {static_cast<std::uint16_t>(x),
+                                           static_cast<std::uint16_t>(y), grey};
+    }
+  }
+}
+
+}  // namespace quadgrasp

@@ -1,0 +1,263 @@
+// Segmentation on runs: one pass over the pixels turns each row into background runs; hole
+// elimination and component labelling then work on runs with union-find, never on pixels.
+#include "quadgrasp/segmentation.hpp"
+
+#include <cstring>
+
+namespace quadgrasp {
+namespace {
+
+// Union-find over RunTable::runs[].link. The root of a set is its smallest index, so a
+// virtual run 0 that every border-touching background run joins stays the root of "outside".
+std::uint32_t find_root(Run* runs, std::uint32_t r) {
+  while (runs[r].link != r) {
+    runs[r].link = runs[runs[r].link].link;  // path halving
+    r = runs[r].link;
+  }
+  return r;
+}
+
+void unite(Run* runs, std::uint32_t a, std::uint32_t b) {
+  a = find_root(runs, a);
+  b = find_root(runs, b);
+  if (a < b) runs[b].link = a;
+  else if (b < a) runs[a].link = b;
+}
+
+void push_run(RunTable& table, int x0, int x1) {
+  Run& run = table.runs[table.count];
+  run.x0 = static_cast<std::uint16_t>(x0);
+  run.x1 = static_cast<std::uint16_t>(x1);
+  run.link = table.count;
+  ++table.count;
+}
+
+// Joins the runs of two consecutive rows that touch. `reach` is 0 for 4-connectivity (runs must
+// share a column) and 1 for 8-connectivity (diagonal neighbours count).
+void join_rows(RunTable& table, int y, int reach) {
+  std::uint32_t a = table.row_begin[y - 1], a_end = table.row_begin[y];
+  std::uint32_t b = table.row_begin[y], b_end = table.row_begin[y + 1];
+  while (a < a_end && b < b_end) {
+    const Run& above = table.runs[a];
+    const Run& below = table.runs[b];
+    if (above.x0 < below.x1 + reach && below.x0 < above.x1 + reach) unite(table.runs, a, b);
+    if (above.x1 < below.x1) ++a;
+    else ++b;
+  }
+}
+
+struct Classifier {
+  std::uint8_t threshold;
+  bool part_darker;
+  bool is_part(std::uint8_t v) const { return part_darker ? v <= threshold : v > threshold; }
+};
+
+void histogram_of(const ImageView& image, std::uint32_t histogram[256]) {
+  std::memset(histogram, 0, 256 * sizeof(std::uint32_t));
+  for (int y = 0; y < image.height; ++y) {
+    const std::uint8_t* row = image.row(y);
+    for (int x = 0; x < image.width; ++x) ++histogram[row[x]];
+  }
+}
+
+double border_mean(const ImageView& image) {
+  std::uint64_t sum = 0, count = 0;
+  for (int x = 0; x < image.width; ++x) {
+    sum += image.at(x, 0) + image.at(x, image.height - 1);
+    count += 2;
+  }
+  for (int y = 1; y + 1 < image.height; ++y) {
+    sum += image.at(0, y) + image.at(image.width - 1, y);
+    count += 2;
+  }
+  return double(sum) / double(count);
+}
+
+// Threshold and polarity. A frame holding only 0 and one other value is a silhouette: its part
+// is the non-zero pixels, whatever the border says.
+Classifier choose_classifier(const ImageView& image, const SegmentationConfig& config,
+                             PartSummary& part) {
+  std::uint32_t histogram[256];
+  histogram_of(image, histogram);
+  int levels_used = 0;
+  for (int v = 0; v < 256; ++v) levels_used += histogram[v] != 0;
+  part.binary_input = levels_used <= 2 && histogram[0] != 0;
+  Classifier c{0, false};
+  if (config.threshold_mode == ThresholdMode::Fixed) c.threshold = config.fixed_threshold;
+  else if (!part.binary_input) c.threshold = otsu_threshold(histogram);
+  if (config.polarity == Polarity::PartDarker) c.part_darker = true;
+  else if (config.polarity == Polarity::Auto && !part.binary_input)
+    c.part_darker = border_mean(image) > double(c.threshold);
+  part.threshold = c.threshold;
+  part.part_darker = c.part_darker;
+  return c;
+}
+
+// Background runs of every row, 4-connected, with those reachable from the frame border joined
+// to the virtual run 0.
+void label_background(const ImageView& image, Classifier c, RunTable& bg) {
+  bg.count = 0;
+  push_run(bg, 0, 0);  // the virtual "outside" run
+  const int w = image.width, h = image.height;
+  for (int y = 0; y < h; ++y) {
+    bg.row_begin[y] = bg.count;
+    const std::uint8_t* row = image.row(y);
+    int x = 0;
+    while (x < w) {
+      while (x < w && c.is_part(row[x])) ++x;
+      const int start = x;
+      while (x < w && !c.is_part(row[x])) ++x;
+      if (x > start) push_run(bg, start, x);
+    }
+    bg.row_begin[y + 1] = bg.count;
+    for (std::uint32_t r = bg.row_begin[y]; r < bg.row_begin[y + 1]; ++r) {
+      const Run& run = bg.runs[r];
+      if (y == 0 || y == h - 1 || run.x0 == 0 || run.x1 == w) unite(bg.runs, 0, r);
+    }
+    if (y > 0) join_rows(bg, y, 0);
+  }
+}
+
+// Filled part runs: the complement of the outside background, so holes become part.
+void label_filled(const ImageView& image, RunTable& bg, RunTable& filled) {
+  filled.count = 0;
+  const int w = image.width;
+  for (int y = 0; y < image.height; ++y) {
+    filled.row_begin[y] = filled.count;
+    int x = 0;
+    for (std::uint32_t r = bg.row_begin[y]; r < bg.row_begin[y + 1]; ++r) {
+      if (find_root(bg.runs, r) != 0) continue;  // a hole: stays part
+      if (bg.runs[r].x0 > x) push_run(filled, x, bg.runs[r].x0);
+      x = bg.runs[r].x1;
+    }
+    if (x < w) push_run(filled, x, w);
+    filled.row_begin[y + 1] = filled.count;
+    if (y > 0) join_rows(filled, y, 1);
+  }
+}
+
+constexpr std::uint32_t kTouchesBorder = 0x80000000u;
+
+void measure_components(const ImageView& image, RunTable& filled, std::uint32_t* area) {
+  for (std::uint32_t r = 0; r < filled.count; ++r) area[r] = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (std::uint32_t r = filled.row_begin[y]; r < filled.row_begin[y + 1]; ++r) {
+      const Run& run = filled.runs[r];
+      const std::uint32_t root = find_root(filled.runs, r);
+      area[root] += run.x1 - run.x0;
+      if (y == 0 || y == image.height - 1 || run.x0 == 0 || run.x1 == image.width)
+        area[root] |= kTouchesBorder;
+    }
+  }
+}
+
+struct Choice {
+  std::uint32_t root = 0;
+  bool found = false;
+  bool clipped = false;
+};
+
+// The largest part that lies wholly in view; only when every part touches the border, the
+// largest of those (reported as clipped).
+Choice choose_part(const RunTable& filled, const std::uint32_t* area, std::uint32_t min_area,
+                   int& parts_in_view) {
+  Choice inside, clipped;
+  std::uint32_t best_inside = 0, best_clipped = 0;
+  parts_in_view = 0;
+  for (std::uint32_t r = 0; r < filled.count; ++r) {
+    if (filled.runs[r].link != r) continue;
+    const std::uint32_t size = area[r] & ~kTouchesBorder;
+    if (size < min_area) continue;
+    ++parts_in_view;
+    if (!(area[r] & kTouchesBorder) && size > best_inside) {
+      best_inside = size;
+      inside = {r, true, false};
+    } else if ((area[r] & kTouchesBorder) && size > best_clipped) {
+      best_clipped = size;
+      clipped = {r, true, true};
+    }
+  }
+  return inside.found ? inside : clipped;
+}
+
+void rasterise(const ImageView& image, RunTable& filled, const std::uint32_t* area,
+               std::uint32_t min_area, std::uint32_t chosen, const MutableImageView& mask,
+               PartSummary& part) {
+  std::int64_t sum_x2 = 0, sum_y = 0;  // sum of 2x keeps run sums integral
+  std::uint32_t total = 0;
+  for (int y = 0; y < image.height; ++y) {
+    std::uint8_t* out = mask.row(y);
+    std::memset(out, kMaskBackground, static_cast<std::size_t>(image.width));
+    for (std::uint32_t r = filled.row_begin[y]; r < filled.row_begin[y + 1]; ++r) {
+      const Run& run = filled.runs[r];
+      const std::uint32_t root = find_root(filled.runs, r);
+      if ((area[root] & ~kTouchesBorder) < min_area) continue;
+      const bool is_chosen = root == chosen;
+      std::memset(out + run.x0, is_chosen ? kMaskPart : kMaskObstacle, run.x1 - run.x0);
+      if (!is_chosen) continue;
+      const std::int64_t length = run.x1 - run.x0;
+      total += static_cast<std::uint32_t>(length);
+      sum_x2 += length * (run.x0 + run.x1 - 1);
+      sum_y += length * y;
+      if (run.x0 < part.min_x) part.min_x = run.x0;
+      if (run.x1 - 1 > part.max_x) part.max_x = run.x1 - 1;
+      if (y < part.min_y) part.min_y = y;
+      part.max_y = y;
+    }
+  }
+  part.area_px = total;
+  part.centroid = {static_cast<float>(double(sum_x2) / (2.0 * double(total))),
+                   static_cast<float>(double(sum_y) / double(total))};
+}
+
+}  // namespace
+
+std::uint8_t otsu_threshold(const std::uint32_t histogram[256]) {
+  double total = 0, weighted_total = 0;
+  for (int v = 0; v < 256; ++v) {
+    total += histogram[v];
+    weighted_total += double(v) * histogram[v];
+  }
+  if (total == 0) return 0;
+  double below = 0, weighted_below = 0, best = -1.0;
+  int best_t = 0;
+  for (int t = 0; t < 256; ++t) {
+    below += histogram[t];
+    weighted_below += double(t) * histogram[t];
+    const double omega = below / total;
+    if (omega <= 0.0 || omega >= 1.0) continue;
+    const double mu = weighted_below / total;
+    const double mu_t = weighted_total / total;
+    const double numerator = mu_t * omega - mu;
+    const double between = numerator * numerator / (omega * (1.0 - omega));
+    if (between > best) {
+      best = between;
+      best_t = t;
+    }
+  }
+  return static_cast<std::uint8_t>(best_t);
+}
+
+Status segment(const ImageView& image, const SegmentationConfig& config,
+               SegmentationBuffers& buffers, const MutableImageView& part_mask,
+               PartSummary& part) {
+  part = PartSummary{};
+  part.min_x = image.width;
+  part.min_y = image.height;
+  const Classifier classifier = choose_classifier(image, config, part);
+  label_background(image, classifier, buffers.background);
+  label_filled(image, buffers.background, buffers.filled);
+  measure_components(image, buffers.filled, buffers.component_area);
+  const Choice choice = choose_part(buffers.filled, buffers.component_area,
+                                    config.min_part_area_px, part.parts_in_view);
+  rasterise(image, buffers.filled, buffers.component_area, config.min_part_area_px,
+            choice.found ? choice.root : 0xffffffffu, part_mask, part);
+  if (!choice.found) {
+    part.min_x = part.min_y = 0;
+    part.max_x = part.max_y = -1;
+    return Status::NoPart;
+  }
+  return choice.clipped ? Status::PartClipped : Status::Ok;
+}
+
+}  // namespace quadgrasp

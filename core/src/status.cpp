@@ -1,0 +1,33 @@
+#include "quadgrasp/status.hpp"
+
+namespace quadgrasp {
+
+const char* status_name(Status status) {
+  switch (status) {
+    case Status::Ok: return "ok";
+    case Status::NoGrasp: return "no_grasp";
+    case Status::NoPart: return "no_part";
+    case Status::PartClipped: return "clipped";
+    case Status::PoolFull: return "pool_full";
+    case Status::FrameTooLarge: return "frame_too_large";
+    case Status::InvalidImage: return "invalid_image";
+    case Status::InvalidConfig: return "invalid_config";
+  }
+  return "unknown";
+}
+
+const char* status_message(Status status) {
+  switch (status) {
+    case Status::Ok: return "a grasp was found";
+    case Status::NoGrasp: return "no acceptable collision-free grasp at any level searched";
+    case Status::NoPart: return "no part separates from the background";
+    case Status::PartClipped: return "every part in view touches the frame border";
+    case Status::PoolFull: return "the quadtree node pool filled before a grasp was found";
+    case Status::FrameTooLarge: return "the frame exceeds the compile-time frame capacity";
+    case Status::InvalidImage: return "the image view is empty, null or has a short stride";
+    case Status::InvalidConfig: return "a planner setting is out of its valid range";
+  }
+  return "unknown status";
+}
+
+}  // namespace quadgrasp

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "quadgrasp/config.hpp"
+#include "quadgrasp/geometry.hpp"
 #include "quadgrasp/image_view.hpp"
 #include "quadgrasp/plan_result.hpp"
 
@@ -27,6 +28,8 @@ constexpr int kOrientationLevels = 254;  // grey 1..254
 std::uint8_t orientation_grey(float gx, float gy);
 // theta in [0, pi) that a grey level 1..254 stands for (its bin centre).
 float grey_orientation(std::uint8_t grey);
+// The unit vector (cos theta, sin theta) of that orientation, from a compile-time table.
+Point2f grey_direction(std::uint8_t grey);
 
 // A part pixel is on the boundary when one of its 4-neighbours is not part (or off-frame).
 // Writes `boundary_image` from `part_mask` (segmentation.hpp values) and lists the boundary.

@@ -24,8 +24,9 @@ struct Grasp {
 // Why candidate first contacts did not become grasps. Collision is only checked for the
 // candidates that would otherwise have won, cheapest first (the paper, section III).
 struct Rejections {
-  std::uint32_t no_opposite = 0;   // no opposite contact inside the maximum opening
-  std::uint32_t too_wide = 0;      // opposite contact found beyond the maximum opening
+  std::uint32_t no_normal = 0;     // the outline has no defined normal there (a sliver)
+  std::uint32_t no_opposite = 0;   // the ray leaves the frame before it leaves the part
+  std::uint32_t too_wide = 0;      // the part does not end within the maximum opening
   std::uint32_t leaves_part = 0;   // the segment p1-p2 crosses background (concave parts)
   std::uint32_t outside_cone = 0;  // axis outside the friction cone of a contact normal
   std::uint32_t over_bound = 0;    // cost above the acceptance bound

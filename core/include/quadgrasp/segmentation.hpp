@@ -34,6 +34,7 @@ struct RunTable {
 struct SegmentationBuffers {
   RunTable background;  // gaps between part pixels, 4-connected
   RunTable filled;      // part pixels with holes filled, 8-connected
+  std::uint32_t component_area[kMaxRuns];  // per filled-run root; top bit: touches the border
 };
 
 // Otsu's threshold of a 256-bin histogram: the t maximising between-class variance of

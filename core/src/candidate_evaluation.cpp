@@ -1,0 +1,122 @@
+#include "candidate_evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "quadgrasp/deterministic_math.hpp"
+#include "quadgrasp/finger_collision.hpp"
+#include "quadgrasp/grasp_cost.hpp"
+#include "quadgrasp/opposite_contact_search.hpp"
+
+namespace quadgrasp {
+namespace {
+
+// Alternatives closer than this to a chosen grasp, in both place and angle, are the same grasp
+// sampled twice and are skipped.
+constexpr float kDistinctAngleDeg = 15.0f;
+
+bool cheaper(const Candidate& a, const Candidate& b) {
+  if (a.cost != b.cost) return a.cost < b.cost;
+  if (a.contacts.p1.y != b.contacts.p1.y) return a.contacts.p1.y < b.contacts.p1.y;
+  return a.contacts.p1.x < b.contacts.p1.x;
+}
+
+Grasp to_grasp(const Candidate& c, int level) {
+  Grasp g;
+  g.p1 = c.contacts.p1;
+  g.p2 = c.contacts.p2;
+  g.center = 0.5f * (c.contacts.p1 + c.contacts.p2);
+  g.angle_deg = axis_angle_deg(c.contacts.axis);
+  g.width_px = c.contacts.width;
+  g.cost = c.cost;
+  g.curvature = c.curvature;
+  g.parallelism = c.parallelism;
+  g.center_distance = c.center_distance;
+  g.level = level;
+  return g;
+}
+
+}  // namespace
+
+CandidateEvaluation::CandidateEvaluation(const PlannerConfig& config, Workspace& workspace,
+                                         PlanResult& result)
+    : config_(config),
+      workspace_(workspace),
+      result_(result),
+      cone_rad_(friction_cone_rad(config)),
+      cone_limit_rad_(cone_rad_ - config.cone_margin_deg * static_cast<float>(kPi / 180.0)) {}
+
+void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, float spread_rad,
+                                   LevelStats& stats) {
+  ++stats.candidates;
+  ++result_.candidates;
+  Rejections& rejected = result_.rejected;
+  ContactPair contacts;
+  switch (find_opposite_contact(workspace_.boundary_image(), first_contact, config_.gripper.max_opening_px, contacts)) {
+    case ContactSearch::Found: break;
+    case ContactSearch::NoNormal: ++rejected.no_normal; return;
+    case ContactSearch::NoOpposite: ++rejected.no_opposite; return;
+    case ContactSearch::TooWide: ++rejected.too_wide; return;
+    case ContactSearch::LeavesPart: ++rejected.leaves_part; return;
+  }
+  // The axis is the first contact's normal, so the cone is decided at the opposite contact.
+  const float worst = angle_between(-1.0f * contacts.axis, contacts.normal2);
+  if (worst > cone_limit_rad_) {
+    ++rejected.outside_cone;
+    return;
+  }
+  Candidate c{contacts, 0, spread_rad / cone_rad_, worst / cone_rad_,
+              center_distance_feature(contacts.p1, contacts.axis, result_.part)};
+  c.cost = weighted_cost({c.curvature, c.parallelism, c.center_distance}, config_.weights);
+  if (c.cost > config_.acceptance_bound) {
+    ++rejected.over_bound;
+    return;
+  }
+  ++stats.acceptable;
+  if (workspace_.candidate_count >= kMaxCandidatesPerLevel) {
+    result_.truncated = true;
+    return;
+  }
+  workspace_.candidates[workspace_.candidate_count++] = c;
+}
+
+bool CandidateEvaluation::distinct_from_chosen(const ContactPair& contacts, int chosen) const {
+  const Point2f centre = 0.5f * (contacts.p1 + contacts.p2);
+  const float angle = axis_angle_deg(contacts.axis);
+  for (int k = 0; k < chosen; ++k) {
+    const Grasp& g = k == 0 ? result_.grasp : result_.alternatives[k - 1];
+    float angle_gap = std::fabs(angle - g.angle_deg);
+    if (angle_gap > 90.0f) angle_gap = 180.0f - angle_gap;
+    if (length(centre - g.center) < 0.5f * config_.gripper.finger_width_px &&
+        angle_gap < kDistinctAngleDeg)
+      return false;
+  }
+  return true;
+}
+
+bool CandidateEvaluation::select(int level, float best_cost) {
+  Candidate* first = workspace_.candidates;
+  Candidate* last = first + workspace_.candidate_count;
+  std::sort(first, last, cheaper);
+  workspace_.candidate_count = 0;
+  const ImageView mask = workspace_.part_mask();
+  int chosen = 0;
+  for (Candidate* c = first; c != last && chosen <= config_.alternatives; ++c) {
+    if (chosen == 0 && c->cost >= best_cost) break;  // an earlier level did better
+    if (!distinct_from_chosen(c->contacts, chosen)) continue;
+    if (fingers_collide(mask, c->contacts, config_)) {
+      ++result_.rejected.collision;
+      continue;
+    }
+    if (chosen == 0) {
+      result_.grasp = to_grasp(*c, level);
+      result_.alternative_count = 0;
+    } else {
+      result_.alternatives[result_.alternative_count++] = to_grasp(*c, level);
+    }
+    ++chosen;
+  }
+  return chosen > 0;
+}
+
+}  // namespace quadgrasp

@@ -1,0 +1,35 @@
+#pragma once
+// The checks every first contact goes through, shared by the quadtree planner and the
+// exhaustive reference so that the two differ only in which contacts they sample.
+#include "quadgrasp/boundary_image.hpp"
+#include "quadgrasp/plan_result.hpp"
+#include "quadgrasp/planner_config.hpp"
+#include "quadgrasp/workspace.hpp"
+
+namespace quadgrasp {
+
+class CandidateEvaluation {
+ public:
+  CandidateEvaluation(const PlannerConfig& config, Workspace& workspace, PlanResult& result);
+
+  // Opposite contact, width, friction cone and cost; an acceptable candidate is stored in the
+  // workspace for selection, the others are counted by reason. `spread_rad` is the axial
+  // deviation of the window the contact was sampled in.
+  void evaluate(const BoundaryPixel& first_contact, float spread_rad, LevelStats& stats);
+
+  // Collision-checks the stored candidates cheapest first; the first free one becomes
+  // result.grasp (if it beats `best_cost`), the next distinct free ones the alternatives.
+  // Returns true when a grasp was chosen. Clears the stored candidates.
+  bool select(int level, float best_cost);
+
+ private:
+  bool distinct_from_chosen(const ContactPair& contacts, int chosen) const;
+
+  const PlannerConfig& config_;
+  Workspace& workspace_;
+  PlanResult& result_;
+  float cone_rad_;
+  float cone_limit_rad_;
+};
+
+}  // namespace quadgrasp

@@ -1,0 +1,138 @@
+#include "quadgrasp/opposite_contact_search.hpp"
+
+#include <cmath>
+
+#include "quadgrasp/deterministic_math.hpp"
+
+namespace quadgrasp {
+namespace {
+
+constexpr float kMarchStep = 0.5f;     // px; gaps thinner than this can be stepped over
+constexpr float kOutlineReach = 3.0f;  // px from a boundary pixel centre to its outline
+constexpr float kMinimumWidth = 2.0f;  // px; thinner slivers are not graspable
+constexpr float kInsideShare = 0.95f;  // the independent checker's rule
+constexpr float kNotWithinReach = -1.0f;
+constexpr float kLeftTheFrame = -2.0f;
+
+bool inside(const ImageView& image, int x, int y) {
+  return image.contains(x, y) && image.at(x, y) != 0;
+}
+
+bool inside_near(const ImageView& image, Point2f p) {
+  return inside(image, nearest_pixel(p.x), nearest_pixel(p.y));
+}
+
+bool is_boundary(const ImageView& image, int x, int y) {
+  if (!image.contains(x, y)) return false;
+  const std::uint8_t grey = image.at(x, y);
+  return grey != 0 && grey != 255;
+}
+
+// Where the bilinear indicator crosses 0.5 between a (inside) and b (outside) along a ray.
+float crossing_between(const ImageView& image, Point2f origin, Point2f direction, float a,
+                       float b) {
+  for (int i = 0; i < 8; ++i) {
+    const float middle = 0.5f * (a + b);
+    const Point2f p = origin + middle * direction;
+    if (part_indicator(image, p.x, p.y) >= 0.5f) a = middle;
+    else b = middle;
+  }
+  return 0.5f * (a + b);
+}
+
+// Distance from `origin` (inside) along the ray to the first point where the part ends; the
+// march reads single pixels and only the crossing itself is refined bilinearly.
+float first_exit(const ImageView& image, Point2f origin, Point2f direction, float step,
+                 float reach) {
+  float previous = 0.0f;
+  for (float t = step; t <= reach + step; t += step) {
+    const Point2f p = origin + t * direction;
+    const int px = nearest_pixel(p.x), py = nearest_pixel(p.y);
+    if (!image.contains(px, py)) return kLeftTheFrame;
+    if (image.at(px, py) == 0 || image.at(px, py) != 255) {  // outside, or near the outline
+      if (part_indicator(image, p.x, p.y) < 0.5f)
+        return crossing_between(image, origin, direction, previous, t);
+    }
+    previous = t;
+  }
+  return kNotWithinReach;
+}
+
+// The boundary pixel that carries the normal of an outline point reached along `towards`
+// (pointing from inside the part to the point): the pixel just inside it, or a neighbour.
+bool normal_near(const ImageView& image, Point2f point, Point2f towards, Point2f& normal) {
+  const Point2f inner = point - 0.5f * towards;
+  const int cx = nearest_pixel(inner.x), cy = nearest_pixel(inner.y);
+  if (is_boundary(image, cx, cy)) return inward_normal_at(image, cx, cy, normal);
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (is_boundary(image, cx + dx, cy + dy))
+        return inward_normal_at(image, cx + dx, cy + dy, normal);
+  return false;
+}
+
+}  // namespace
+
+float part_indicator(const ImageView& image, float x, float y) {
+  const float fx = std::floor(x), fy = std::floor(y);
+  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+  const float ax = x - fx, ay = y - fy;
+  const float top = (1 - ax) * inside(image, x0, y0) + ax * inside(image, x0 + 1, y0);
+  const float bottom = (1 - ax) * inside(image, x0, y0 + 1) + ax * inside(image, x0 + 1, y0 + 1);
+  return (1 - ay) * top + ay * bottom;
+}
+
+float segment_inside_fraction(const ImageView& image, Point2f p1, Point2f p2) {
+  const Point2f span = p2 - p1;
+  const float width = length(span);
+  if (width <= 0.0f) return 0.0f;
+  const Point2f axis = (1.0f / width) * span;
+  const float trim = width * 0.25f < 2.0f ? width * 0.25f : 2.0f;
+  const int samples = static_cast<int>(std::ceil((width - 2 * trim) / kMarchStep)) + 1;
+  const int n = samples < 2 ? 2 : samples;
+  int count = 0;
+  for (int i = 0; i < n; ++i) {
+    const float t = trim + (width - 2 * trim) * static_cast<float>(i) / static_cast<float>(n - 1);
+    count += part_indicator(image, p1.x + t * axis.x, p1.y + t * axis.y) >= 0.5f;
+  }
+  return static_cast<float>(count) / static_cast<float>(n);
+}
+
+bool inward_normal_at(const ImageView& image, int x, int y, Point2f& normal) {
+  const Point2f line = grey_direction(image.at(x, y));
+  for (float reach = 1.5f; reach <= 3.0f; reach += 1.5f) {
+    const bool ahead = inside_near(image, Point2f{float(x), float(y)} + reach * line);
+    const bool behind = inside_near(image, Point2f{float(x), float(y)} - reach * line);
+    if (ahead != behind) {
+      normal = ahead ? line : -1.0f * line;
+      return true;
+    }
+  }
+  return false;
+}
+
+ContactSearch find_opposite_contact(const ImageView& image, const BoundaryPixel& start,
+                                    float max_opening_px, ContactPair& out) {
+  Point2f inward;
+  if (!inward_normal_at(image, start.x, start.y, inward)) return ContactSearch::NoNormal;
+  const Point2f centre{float(start.x), float(start.y)};
+  // The contact is where the outline is, not at the pixel centre half a pixel inside it.
+  const float back = first_exit(image, centre, -1.0f * inward, 0.25f, kOutlineReach);
+  if (back < 0.0f) return ContactSearch::NoNormal;
+  const Point2f p1 = centre - back * inward;
+  const Point2f origin = p1 + 0.01f * inward;
+  const float width = first_exit(image, origin, inward, kMarchStep, max_opening_px);
+  if (width == kLeftTheFrame) return ContactSearch::NoOpposite;
+  if (width < 0.0f) return ContactSearch::TooWide;
+  out.p1 = p1;
+  out.axis = inward;
+  out.width = width + 0.01f;
+  out.p2 = p1 + out.width * inward;
+  if (out.width > max_opening_px) return ContactSearch::TooWide;
+  if (out.width < kMinimumWidth || segment_inside_fraction(image, out.p1, out.p2) < kInsideShare)
+    return ContactSearch::LeavesPart;
+  if (!normal_near(image, out.p2, inward, out.normal2)) return ContactSearch::NoNormal;
+  return ContactSearch::Found;
+}
+
+}  // namespace quadgrasp
