@@ -9,15 +9,6 @@
 namespace quadgrasp {
 namespace {
 
-bool is_part(const ImageView& mask, int x, int y) {
-  return mask.contains(x, y) && mask.at(x, y) == kMaskPart;
-}
-
-bool on_boundary(const ImageView& mask, int x, int y) {
-  return !is_part(mask, x - 1, y) || !is_part(mask, x + 1, y) || !is_part(mask, x, y - 1) ||
-         !is_part(mask, x, y + 1);
-}
-
 struct DirectionTable {
   float cos_theta[256];
   float sin_theta[256];
@@ -60,9 +51,15 @@ void encode_boundary(const ImageView& mask, const PartSummary& part,
     std::uint8_t* row = out.row(y);
     std::memset(row, 0, static_cast<std::size_t>(mask.width));
     if (y < part.min_y || y > part.max_y) continue;
+    const std::uint8_t* here = mask.row(y);
+    const std::uint8_t* above = y > 0 ? mask.row(y - 1) : nullptr;
+    const std::uint8_t* below = y + 1 < mask.height ? mask.row(y + 1) : nullptr;
     for (int x = part.min_x; x <= part.max_x; ++x) {
-      if (mask.at(x, y) != kMaskPart) continue;
-      if (!on_boundary(mask, x, y)) {
+      if (here[x] != kMaskPart) continue;
+      const bool interior = x > 0 && x + 1 < mask.width && above && below &&
+                            here[x - 1] == kMaskPart && here[x + 1] == kMaskPart &&
+                            above[x] == kMaskPart && below[x] == kMaskPart;
+      if (interior) {
         row[x] = 255;
         continue;
       }

@@ -59,8 +59,8 @@ void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, float spr
     case ContactSearch::TooWide: ++rejected.too_wide; return;
     case ContactSearch::LeavesPart: ++rejected.leaves_part; return;
   }
-  // The axis is the first contact's normal, so the cone is decided at the opposite contact.
-  const float worst = angle_between(-1.0f * contacts.axis, contacts.normal2);
+  float worst = worst_cone_angle(contacts);
+  if (worst > cone_limit_rad_ && tilt_axis(contacts)) worst = worst_cone_angle(contacts);
   if (worst > cone_limit_rad_) {
     ++rejected.outside_cone;
     return;
@@ -78,6 +78,26 @@ void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, float spr
     return;
   }
   workspace_.candidates[workspace_.candidate_count++] = c;
+}
+
+float CandidateEvaluation::worst_cone_angle(const ContactPair& c) const {
+  return std::max(angle_between(c.axis, c.normal1), angle_between(-1.0f * c.axis, c.normal2));
+}
+
+// Faces that are not parallel can still be grasped within both friction cones along the
+// bisector of their normals: one more march, only for contacts that fail along the normal.
+bool CandidateEvaluation::tilt_axis(ContactPair& contacts) const {
+  const Point2f sum = contacts.normal1 - contacts.normal2;
+  const float norm = length(sum);
+  if (norm < 1.0e-3f) return false;
+  const Point2f bisector = (1.0f / norm) * sum;
+  if (angle_between(bisector, contacts.normal1) > cone_limit_rad_) return false;
+  ContactPair tilted = contacts;
+  if (march_to_opposite(workspace_.boundary_image(), contacts.p1, bisector,
+                        config_.gripper.max_opening_px, tilted) != ContactSearch::Found)
+    return false;
+  contacts = tilted;
+  return true;
 }
 
 bool CandidateEvaluation::distinct_from_chosen(const ContactPair& contacts, int chosen) const {
@@ -104,6 +124,12 @@ bool CandidateEvaluation::select(int level, float best_cost) {
   for (Candidate* c = first; c != last && chosen <= config_.alternatives; ++c) {
     if (chosen == 0 && c->cost >= best_cost) break;  // an earlier level did better
     if (!distinct_from_chosen(c->contacts, chosen)) continue;
+    // The march steps half a pixel, so a hair-thin gap could hide between two steps.
+    if (segment_inside_fraction(workspace_.boundary_image(), c->contacts.p1, c->contacts.p2) <
+        kMinimumInsideShare) {
+      ++result_.rejected.leaves_part;
+      continue;
+    }
     if (fingers_collide(mask, c->contacts, config_)) {
       ++result_.rejected.collision;
       continue;

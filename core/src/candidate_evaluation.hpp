@@ -23,6 +23,8 @@ class CandidateEvaluation {
   bool select(int level, float best_cost);
 
  private:
+  float worst_cone_angle(const ContactPair& contacts) const;
+  bool tilt_axis(ContactPair& contacts) const;
   bool distinct_from_chosen(const ContactPair& contacts, int chosen) const;
 
   const PlannerConfig& config_;

@@ -10,7 +10,6 @@ namespace {
 constexpr float kMarchStep = 0.5f;     // px; gaps thinner than this can be stepped over
 constexpr float kOutlineReach = 3.0f;  // px from a boundary pixel centre to its outline
 constexpr float kMinimumWidth = 2.0f;  // px; thinner slivers are not graspable
-constexpr float kInsideShare = 0.95f;  // the independent checker's rule
 constexpr float kNotWithinReach = -1.0f;
 constexpr float kLeftTheFrame = -2.0f;
 
@@ -40,22 +39,39 @@ float crossing_between(const ImageView& image, Point2f origin, Point2f direction
   return 0.5f * (a + b);
 }
 
-// Distance from `origin` (inside) along the ray to the first point where the part ends; the
-// march reads single pixels and only the crossing itself is refined bilinearly.
+// How far the ray may go before its nearest pixel leaves the frame.
+float reach_in_frame(const ImageView& image, Point2f origin, Point2f direction) {
+  float reach = 3.0e38f;
+  const auto limit = [&reach](float position, float velocity, float low, float high) {
+    if (velocity > 0.0f) reach = std::fmin(reach, (high - position) / velocity);
+    else if (velocity < 0.0f) reach = std::fmin(reach, (low - position) / velocity);
+  };
+  limit(origin.x, direction.x, -0.5f, float(image.width) - 0.5f);
+  limit(origin.y, direction.y, -0.5f, float(image.height) - 0.5f);
+  return reach;
+}
+
+// Distance from `origin` (inside) along the ray to the first point where the part ends. The
+// march reads one pixel per step, stepping the point incrementally; only the crossing itself
+// is refined bilinearly. This loop is the planner's hot path.
 float first_exit(const ImageView& image, Point2f origin, Point2f direction, float step,
                  float reach) {
-  float previous = 0.0f;
-  for (float t = step; t <= reach + step; t += step) {
-    const Point2f p = origin + t * direction;
-    const int px = nearest_pixel(p.x), py = nearest_pixel(p.y);
-    if (!image.contains(px, py)) return kLeftTheFrame;
-    if (image.at(px, py) == 0 || image.at(px, py) != 255) {  // outside, or near the outline
-      if (part_indicator(image, p.x, p.y) < 0.5f)
-        return crossing_between(image, origin, direction, previous, t);
-    }
-    previous = t;
+  // A hundredth of a pixel of margin absorbs the drift of the incremental point.
+  const float frame_reach = reach_in_frame(image, origin, direction) - 0.01f;
+  const Point2f delta = step * direction;
+  Point2f p = origin;
+  float t = 0.0f;
+  while (true) {
+    const float previous = t;
+    t += step;
+    if (t > reach + step) return kNotWithinReach;
+    if (t >= frame_reach) return kLeftTheFrame;
+    p = p + delta;
+    // p lies in [-0.5, size - 0.5), so truncation after +0.5 is the nearest pixel.
+    const std::uint8_t grey = image.row(static_cast<int>(p.y + 0.5f))[static_cast<int>(p.x + 0.5f)];
+    if (grey != 255 && part_indicator(image, p.x, p.y) < 0.5f)  // outside, or at the outline
+      return crossing_between(image, origin, direction, previous, t);
   }
-  return kNotWithinReach;
 }
 
 // The boundary pixel that carries the normal of an outline point reached along `towards`
@@ -111,6 +127,22 @@ bool inward_normal_at(const ImageView& image, int x, int y, Point2f& normal) {
   return false;
 }
 
+ContactSearch march_to_opposite(const ImageView& image, Point2f p1, Point2f direction,
+                                float max_opening_px, ContactPair& out) {
+  const Point2f origin = p1 + 0.01f * direction;
+  const float width = first_exit(image, origin, direction, kMarchStep, max_opening_px);
+  if (width == kLeftTheFrame) return ContactSearch::NoOpposite;
+  if (width < 0.0f) return ContactSearch::TooWide;
+  out.p1 = p1;
+  out.axis = direction;
+  out.width = width + 0.01f;
+  out.p2 = p1 + out.width * direction;
+  if (out.width > max_opening_px) return ContactSearch::TooWide;
+  if (out.width < kMinimumWidth) return ContactSearch::LeavesPart;
+  if (!normal_near(image, out.p2, direction, out.normal2)) return ContactSearch::NoNormal;
+  return ContactSearch::Found;
+}
+
 ContactSearch find_opposite_contact(const ImageView& image, const BoundaryPixel& start,
                                     float max_opening_px, ContactPair& out) {
   Point2f inward;
@@ -119,20 +151,8 @@ ContactSearch find_opposite_contact(const ImageView& image, const BoundaryPixel&
   // The contact is where the outline is, not at the pixel centre half a pixel inside it.
   const float back = first_exit(image, centre, -1.0f * inward, 0.25f, kOutlineReach);
   if (back < 0.0f) return ContactSearch::NoNormal;
-  const Point2f p1 = centre - back * inward;
-  const Point2f origin = p1 + 0.01f * inward;
-  const float width = first_exit(image, origin, inward, kMarchStep, max_opening_px);
-  if (width == kLeftTheFrame) return ContactSearch::NoOpposite;
-  if (width < 0.0f) return ContactSearch::TooWide;
-  out.p1 = p1;
-  out.axis = inward;
-  out.width = width + 0.01f;
-  out.p2 = p1 + out.width * inward;
-  if (out.width > max_opening_px) return ContactSearch::TooWide;
-  if (out.width < kMinimumWidth || segment_inside_fraction(image, out.p1, out.p2) < kInsideShare)
-    return ContactSearch::LeavesPart;
-  if (!normal_near(image, out.p2, inward, out.normal2)) return ContactSearch::NoNormal;
-  return ContactSearch::Found;
+  out.normal1 = inward;
+  return march_to_opposite(image, centre - back * inward, inward, max_opening_px, out);
 }
 
 }  // namespace quadgrasp

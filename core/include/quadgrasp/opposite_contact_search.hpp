@@ -17,7 +17,8 @@ namespace quadgrasp {
 struct ContactPair {
   Point2f p1;       // on the outline (bilinear indicator = 0.5)
   Point2f p2;
-  Point2f axis;     // unit vector p1 -> p2: the inward normal at p1
+  Point2f axis;     // unit vector p1 -> p2
+  Point2f normal1;  // inward normal at p1
   Point2f normal2;  // inward normal at p2
   float width;
 };
@@ -27,8 +28,11 @@ enum class ContactSearch : unsigned char {
   NoNormal,     // no defined inward side at a contact (a sliver one pixel thin)
   NoOpposite,   // the ray leaves the frame before it leaves the part
   TooWide,      // the part does not end within the maximum opening
-  LeavesPart,   // the segment is not >= 95% inside the part, or thinner than 2 px
+  LeavesPart,   // thinner than 2 px: a sliver, or a ray grazing a corner
 };
+
+// The share of the segment p1-p2 that must lie inside the part (the independent checker's rule).
+constexpr float kMinimumInsideShare = 0.95f;
 
 // Bilinear read of the part (boundary image != 0) as a 0..1 indicator, 0 outside the frame.
 float part_indicator(const ImageView& boundary_image, float x, float y);
@@ -41,7 +45,13 @@ float segment_inside_fraction(const ImageView& boundary_image, Point2f p1, Point
 // line, the part's side gives the sense. False when both or neither side is part.
 bool inward_normal_at(const ImageView& boundary_image, int x, int y, Point2f& normal);
 
+// The first contact's inward normal is the axis.
 ContactSearch find_opposite_contact(const ImageView& boundary_image, const BoundaryPixel& start,
                                     float max_opening_px, ContactPair& out);
+
+// From an outline point p1 along any inward `direction` (a tilted axis) to the first exit.
+// out.normal1 is left as it is.
+ContactSearch march_to_opposite(const ImageView& boundary_image, Point2f p1, Point2f direction,
+                                float max_opening_px, ContactPair& out);
 
 }  // namespace quadgrasp
