@@ -1,6 +1,6 @@
 # core/: the planner. Pure computation on caller-owned memory: no heap, no exceptions,
 # no RTTI, no iostreams, no OS. Nothing here includes from hal/ or ports/.
-add_library(quadgrasp_core STATIC
+set(QUADGRASP_CORE_SOURCES
   src/status.cpp
   src/planner_config.cpp
   src/deterministic_math.cpp
@@ -17,5 +17,25 @@ add_library(quadgrasp_core STATIC
   src/planner.cpp
   src/exhaustive_planner.cpp
 )
-target_include_directories(quadgrasp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_options(quadgrasp_core PRIVATE -fno-exceptions -fno-rtti -Werror)
+list(TRANSFORM QUADGRASP_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+# Visible to every directory that builds a core of its own capacities.
+set(QUADGRASP_CORE_SOURCES ${QUADGRASP_CORE_SOURCES} CACHE INTERNAL "core sources")
+
+# quadgrasp_add_core(TARGET [capacity definitions...]): the core built for other capacities
+# (config.hpp), e.g. QUADGRASP_MAX_WIDTH=160 QUADGRASP_MAX_HEIGHT=120 for a microcontroller.
+# The definitions are PUBLIC: every user of that library sees the same capacities.
+function(quadgrasp_add_core target)
+  add_library(${target} STATIC ${QUADGRASP_CORE_SOURCES})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/core/include)
+  target_compile_options(${target} PRIVATE -fno-exceptions -fno-rtti -Werror)
+  target_compile_definitions(${target} PUBLIC ${ARGN})
+endfunction()
+
+set(QUADGRASP_MAX_FRAME "" CACHE STRING "Frame capacity WIDTHxHEIGHT of quadgrasp_core (default 1024x1024)")
+if(QUADGRASP_MAX_FRAME MATCHES "^([0-9]+)x([0-9]+)$")
+  quadgrasp_add_core(quadgrasp_core QUADGRASP_MAX_WIDTH=${CMAKE_MATCH_1} QUADGRASP_MAX_HEIGHT=${CMAKE_MATCH_2})
+elseif(QUADGRASP_MAX_FRAME STREQUAL "")
+  quadgrasp_add_core(quadgrasp_core)
+else()
+  message(FATAL_ERROR "QUADGRASP_MAX_FRAME must look like 640x480, not '${QUADGRASP_MAX_FRAME}'")
+endif()

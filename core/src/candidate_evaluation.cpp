@@ -15,7 +15,12 @@ namespace {
 // sampled twice and are skipped.
 constexpr float kDistinctAngleDeg = 15.0f;
 
+// Cost first, in steps of 0.01; within a step the narrower grasp first (a shorter lever and
+// less jaw travel: the paper's cost is silent on width, so a square's two axes would tie).
 bool cheaper(const Candidate& a, const Candidate& b) {
+  const float step_a = std::floor(a.cost * 100.0f), step_b = std::floor(b.cost * 100.0f);
+  if (step_a != step_b) return step_a < step_b;
+  if (a.contacts.width != b.contacts.width) return a.contacts.width < b.contacts.width;
   if (a.cost != b.cost) return a.cost < b.cost;
   if (a.contacts.p1.y != b.contacts.p1.y) return a.contacts.p1.y < b.contacts.p1.y;
   return a.contacts.p1.x < b.contacts.p1.x;

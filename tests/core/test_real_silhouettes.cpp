@@ -1,0 +1,69 @@
+// Real part images nobody on the team drew: every grasp returned must be valid by the judge.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <string>
+
+#include "planning_fixture.hpp"
+
+using namespace quadgrasp;
+using namespace quadgrasp::test;
+
+namespace {
+
+// Enough of PGM for these files (P5, maxval 255, no comments); the real reader is ports/host's.
+Canvas read_test_pgm(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  REQUIRE(f != nullptr);
+  int w = 0, h = 0, maxval = 0;
+  REQUIRE(std::fscanf(f, "P5 %d %d %d", &w, &h, &maxval) == 3);
+  std::fgetc(f);
+  Canvas canvas(w, h);
+  REQUIRE(std::fread(canvas.pixels.data(), 1, canvas.pixels.size(), f) == canvas.pixels.size());
+  std::fclose(f);
+  return canvas;
+}
+
+GripperModel gripper(float opening, float width, float depth) {
+  GripperModel g;
+  g.max_opening_px = opening;
+  g.finger_width_px = width;
+  g.finger_depth_px = depth;
+  return g;
+}
+
+}  // namespace
+
+TEST_CASE("grasps on real silhouettes and photos are physically valid") {
+  struct Case {
+    const char* file;
+    GripperModel gripper;
+  };
+  const Case cases[] = {
+      {"car-01", gripper(160, 24, 12)},       {"hammer-11", gripper(160, 24, 12)},
+      {"horseshoe-11", gripper(160, 24, 12)}, {"spoon-11", gripper(160, 24, 12)},
+      {"airplane-01", gripper(64, 10, 6)},    {"human-10", gripper(64, 10, 6)},
+      {"pcd0118", gripper(70, 23, 11.5f)},    {"pcd0124", gripper(70, 23, 11.5f)},
+      {"pic3-c04", gripper(160, 24, 12)},     {"coin-07", gripper(160, 24, 12)},
+  };
+  int grasped = 0;
+  for (const Case& c : cases) {
+    CAPTURE(c.file);
+    const Canvas image = read_test_pgm(std::string(QUADGRASP_TEST_DATA) + "/silhouettes/" +
+                                       c.file + ".pgm");
+    PlannerConfig config;
+    config.gripper = c.gripper;
+    const PlanResult r = plan_on(image, config);
+    CHECK((r.status == Status::Ok || r.status == Status::NoGrasp));
+    if (r.status != Status::Ok) continue;
+    ++grasped;
+    // Judge against the planner's own part mask: the photos need thresholding first.
+    const ImageView mask = shared_workspace().part_mask();
+    Canvas part(mask.width, mask.height);
+    for (int y = 0; y < mask.height; ++y)
+      for (int x = 0; x < mask.width; ++x) part.at(x, y) = mask.at(x, y);
+    const Verdict verdict = judge_grasp(part.view(), r.grasp, config.gripper);
+    INFO(verdict.failures);
+    CHECK(verdict.valid);
+  }
+  CHECK(grasped >= 9);
+}
