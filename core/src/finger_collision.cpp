@@ -1,72 +1,87 @@
 #include "quadgrasp/finger_collision.hpp"
 
+#include <cmath>
+
 #include "quadgrasp/segmentation.hpp"
 
 namespace quadgrasp {
 namespace {
 
-constexpr float kSamplePitch = 0.5f;  // px
+constexpr float kPixelMargin = 0.25f;  // px the region grows by, for partly covered pixels
 
-bool occupied(const ImageView& mask, float x, float y) {
-  const int px = nearest_pixel(x), py = nearest_pixel(y);
-  return !mask.contains(px, py) || mask.at(px, py) != kMaskBackground;
-}
-
-// The sample grid of one finger: `along` rows from the contact band to the far face of the
-// swept region (the finger starts clearance beyond the contact), `across` columns.
-struct FingerGrid {
-  Point2f origin, outward, sideways;
-  float near, far, half_width, width;
-  int along, across;
-
-  FingerGrid(Point2f contact, Point2f out, const PlannerConfig& config)
-      : origin(contact), outward(out), sideways{-out.y, out.x},
-        near(config.contact_band_px),
-        far(config.gripper.finger_depth_px + config.gripper.clearance_px),
-        half_width(0.5f * config.gripper.finger_width_px),
-        width(config.gripper.finger_width_px),
-        along(static_cast<int>((far - near) / kSamplePitch) + 1),
-        across(static_cast<int>(width / kSamplePitch) + 1) {}
-
-  int samples() const { return along * across; }
-  Point2f at(int i, int j) const {
-    const float t = near + (far - near) * (static_cast<float>(i) + 0.5f) / float(along);
-    const float s = -half_width + width * (static_cast<float>(j) + 0.5f) / float(across);
-    return origin + t * outward + s * sideways;
-  }
+// A rectangle as two slabs: |(p - centre) . axis| <= half_extent, for both axes.
+struct Slab {
+  Point2f axis;
+  float centre;  // centre . axis
+  float half_extent;
 };
 
-// Hits on occupied pixels, visiting the grid coarse-first (four interleaved half-grids) so that a
-// finger deep in the part is found after a few samples; stops once `allowed` is exceeded.
-int count_hits(const ImageView& mask, const FingerGrid& grid, int allowed) {
-  static constexpr int kPhase[4][2] = {{0, 0}, {1, 1}, {0, 1}, {1, 0}};
-  int hits = 0;
-  for (const auto& phase : kPhase) {
-    for (int i = phase[0]; i < grid.along; i += 2) {
-      for (int j = phase[1]; j < grid.across; j += 2) {
-        const Point2f p = grid.at(i, j);
-        hits += occupied(mask, p.x, p.y);
-        if (hits > allowed) return hits;
-      }
-    }
+// The x range (inclusive, may be empty) where a slab holds on row y.
+void narrow_to_slab(const Slab& slab, float y, float& x_low, float& x_high) {
+  const float rest = slab.centre - y * slab.axis.y;  // the slab for x * axis.x
+  if (slab.axis.x == 0.0f) {
+    if (std::fabs(rest) > slab.half_extent) x_low = 1.0f, x_high = 0.0f;
+    return;
   }
+  float a = (rest - slab.half_extent) / slab.axis.x;
+  float b = (rest + slab.half_extent) / slab.axis.x;
+  if (a > b) {
+    const float swap = a;
+    a = b;
+    b = swap;
+  }
+  x_low = std::fmax(x_low, a);
+  x_high = std::fmin(x_high, b);
+}
+
+int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
+  if (y < 0 || y >= mask.height) return x1 - x0 + 1;
+  int hits = 0;
+  if (x0 < 0) hits += -x0, x0 = 0;
+  if (x1 >= mask.width) hits += x1 - mask.width + 1, x1 = mask.width - 1;
+  const std::uint8_t* row = mask.row(y);
+  for (int x = x0; x <= x1; ++x) hits += row[x] != kMaskBackground;
   return hits;
 }
 
 }  // namespace
 
-float finger_overlap(const ImageView& mask, Point2f contact, Point2f outward,
-                     const PlannerConfig& config) {
-  const FingerGrid grid(contact, outward, config);
-  return static_cast<float>(count_hits(mask, grid, grid.samples())) /
-         static_cast<float>(grid.samples());
+int finger_hits(const ImageView& mask, Point2f contact, Point2f outward,
+                const PlannerConfig& config, int stop_after) {
+  const GripperModel& g = config.gripper;
+  const float near = config.contact_band_px - kPixelMargin;
+  const float far = g.finger_depth_px + g.clearance_px + kPixelMargin;
+  const Point2f sideways{-outward.y, outward.x};
+  const Point2f centre = contact + (0.5f * (near + far)) * outward;
+  const Slab along{outward, dot(centre, outward), 0.5f * (far - near)};
+  const Slab across{sideways, dot(centre, sideways), 0.5f * g.finger_width_px + kPixelMargin};
+  const float reach = 0.5f * (far - near) * std::fabs(outward.y) +
+                      across.half_extent * std::fabs(sideways.y);
+  int hits = 0;
+  for (int y = static_cast<int>(std::ceil(centre.y - reach));
+       y <= static_cast<int>(std::floor(centre.y + reach)); ++y) {
+    float x_low = -3.0e38f, x_high = 3.0e38f;
+    narrow_to_slab(along, float(y), x_low, x_high);
+    narrow_to_slab(across, float(y), x_low, x_high);
+    if (x_low > x_high) continue;
+    const int x0 = static_cast<int>(std::ceil(x_low)), x1 = static_cast<int>(std::floor(x_high));
+    if (x0 > x1) continue;
+    hits += hits_in_row(mask, y, x0, x1);
+    if (hits > stop_after) return hits;
+  }
+  return hits;
+}
+
+int allowed_finger_hits(const PlannerConfig& config) {
+  const GripperModel& g = config.gripper;
+  const float area = g.finger_width_px * (g.finger_depth_px - config.contact_band_px);
+  return area > 0.0f ? static_cast<int>(config.collision_tolerance * area) : 0;
 }
 
 bool fingers_collide(const ImageView& mask, const ContactPair& c, const PlannerConfig& config) {
-  const FingerGrid first(c.p1, -1.0f * c.axis, config);
-  const FingerGrid second(c.p2, c.axis, config);
-  const int allowed = static_cast<int>(config.collision_tolerance * float(first.samples()));
-  return count_hits(mask, first, allowed) > allowed || count_hits(mask, second, allowed) > allowed;
+  const int allowed = allowed_finger_hits(config);
+  return finger_hits(mask, c.p1, -1.0f * c.axis, config, allowed) > allowed ||
+         finger_hits(mask, c.p2, c.axis, config, allowed) > allowed;
 }
 
 }  // namespace quadgrasp

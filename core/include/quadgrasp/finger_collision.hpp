@@ -1,9 +1,11 @@
 #pragma once
 // Stage 7: the paper's rectangular finger check (section III). Each finger is a rectangle of
-// width W across the grasp axis and depth D along it, its inner face at the contact, slid out
-// by the clearance the jaws open beyond the part while approaching. The region it sweeps is
-// sampled on a half-pixel grid against every part pixel in view (the chosen part and the
-// others); a small share of hits is tolerated for the quantised outline at the contact.
+// width W across the grasp axis and depth D along it, its inner face at the contact; the jaws
+// open `clearance` beyond the part while approaching, so the region a finger sweeps reaches
+// D + clearance out from the contact. Part pixels (the chosen part and every other part in
+// view) whose centres lie in that region, grown by half a pixel all round so that partly
+// covered pixels count, are collisions; a band at the contact is left out, where the quantised
+// outline meets the finger's face. A few hits are tolerated (collision_tolerance of the area).
 #include "quadgrasp/geometry.hpp"
 #include "quadgrasp/image_view.hpp"
 #include "quadgrasp/opposite_contact_search.hpp"
@@ -11,11 +13,14 @@
 
 namespace quadgrasp {
 
-// Share of the sampled footprint of the finger at `contact`, on the side `outward` points to,
-// that lands on part or obstacle pixels (off-frame samples count as occupied: unseen space is
-// not known to be free).
-float finger_overlap(const ImageView& part_mask, Point2f contact, Point2f outward,
-                     const PlannerConfig& config);
+// Part pixels in the swept region of the finger at `contact` on the side `outward` points to.
+// Pixels off the frame count as hits: unseen space is not known to be free. Counting stops
+// once it exceeds `stop_after`.
+int finger_hits(const ImageView& part_mask, Point2f contact, Point2f outward,
+                const PlannerConfig& config, int stop_after);
+
+// The hits a finger may have: collision_tolerance of its rectangle's area, rounded down.
+int allowed_finger_hits(const PlannerConfig& config);
 
 bool fingers_collide(const ImageView& part_mask, const ContactPair& contacts,
                      const PlannerConfig& config);

@@ -50,7 +50,7 @@ struct PlannerConfig {
   float acceptance_bound = 0.7f;      // the paper's upper bound on an acceptable cost
   float friction_coefficient = 0.5f;  // mu: the axis must lie within atan(mu) of both normals
   float cone_margin_deg = 4.0f;       // kept inside the cone, for normal-estimation error
-  float collision_tolerance = 0.004f; // share of a finger's samples allowed on part pixels
+  float collision_tolerance = 0.008f; // share of a finger's area that part pixels may touch
   float contact_band_px = 1.5f;       // finger band at the contact not checked for collision
   int max_level = 10;                 // deepest quadtree level searched (1 = bounding box)
   bool early_stopping = true;         // stop at the first level with a grasp (the paper)
