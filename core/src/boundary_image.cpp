@@ -44,9 +44,10 @@ float grey_orientation(std::uint8_t grey) {
   return (static_cast<float>(grey) - 0.5f) * static_cast<float>(kPi / kOrientationLevels);
 }
 
-void encode_boundary(const ImageView& mask, const PartSummary& part,
+void encode_boundary(const ImageView& mask, const PartSummary& part, PartBits& bits,
                      const MutableImageView& out, BoundaryList& boundary) {
   boundary.count = 0;
+  if (part.max_x >= part.min_x) pack_part_bits(mask, part, bits);
   for (int y = 0; y < mask.height; ++y) {
     std::uint8_t* row = out.row(y);
     std::memset(row, 0, static_cast<std::size_t>(mask.width));
@@ -66,7 +67,7 @@ void encode_boundary(const ImageView& mask, const PartSummary& part,
       Point2f normal;
       // A one-pixel sliver can have no defined normal; it is still boundary, with any code.
       const std::uint8_t grey =
-          inward_normal(mask, float(x), float(y), normal) ? orientation_grey(normal.x, normal.y)
+          inward_normal(bits, x, y, normal) ? orientation_grey(normal.x, normal.y)
                                                           : std::uint8_t(1);
       row[x] = grey;
       boundary.pixels[boundary.count++] = {static_cast<std::uint16_t>(x),

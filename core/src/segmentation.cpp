@@ -49,15 +49,49 @@ void join_rows(RunTable& table, int y, int reach) {
 struct Classifier {
   std::uint8_t threshold;
   bool part_darker;
-  bool is_part(std::uint8_t v) const { return part_darker ? v <= threshold : v > threshold; }
 };
 
+// One row classified into 0 (background) / 1 (part) bytes: a branch-free loop the compiler
+// vectorises, so the run scan after it only looks for changes.
+void classify_row(const std::uint8_t* row, int width, Classifier c, std::uint8_t* out) {
+  const std::uint8_t t = c.threshold;
+  if (c.part_darker)
+    for (int x = 0; x < width; ++x) out[x] = row[x] <= t;
+  else
+    for (int x = 0; x < width; ++x) out[x] = row[x] > t;
+}
+
+// The first x >= from where classes[x] != value, or width; skips eight equal bytes at a time.
+int next_change(const std::uint8_t* classes, int from, int width, std::uint8_t value) {
+  const std::uint64_t same = value ? 0x0101010101010101ull : 0;
+  int x = from;
+  while (x + 8 <= width) {
+    std::uint64_t word;
+    std::memcpy(&word, classes + x, 8);
+    if (word != same) break;
+    x += 8;
+  }
+  while (x < width && classes[x] == value) ++x;
+  return x;
+}
+
+// Four interleaved histograms, summed at the end, so consecutive equal pixels do not wait on
+// each other's increment.
 void histogram_of(const ImageView& image, std::uint32_t histogram[256]) {
-  std::memset(histogram, 0, 256 * sizeof(std::uint32_t));
+  std::uint32_t partial[4][256] = {};
   for (int y = 0; y < image.height; ++y) {
     const std::uint8_t* row = image.row(y);
-    for (int x = 0; x < image.width; ++x) ++histogram[row[x]];
+    int x = 0;
+    for (; x + 4 <= image.width; x += 4) {
+      ++partial[0][row[x]];
+      ++partial[1][row[x + 1]];
+      ++partial[2][row[x + 2]];
+      ++partial[3][row[x + 3]];
+    }
+    for (; x < image.width; ++x) ++partial[0][row[x]];
   }
+  for (int v = 0; v < 256; ++v)
+    histogram[v] = partial[0][v] + partial[1][v] + partial[2][v] + partial[3][v];
 }
 
 double border_mean(const ImageView& image) {
@@ -99,14 +133,15 @@ void label_background(const ImageView& image, Classifier c, RunTable& bg) {
   bg.count = 0;
   push_run(bg, 0, 0);  // the virtual "outside" run
   const int w = image.width, h = image.height;
+  std::uint8_t classes[kMaxWidth];
   for (int y = 0; y < h; ++y) {
     bg.row_begin[y] = bg.count;
-    const std::uint8_t* row = image.row(y);
+    classify_row(image.row(y), w, c, classes);
     int x = 0;
     while (x < w) {
-      while (x < w && c.is_part(row[x])) ++x;
+      x = next_change(classes, x, w, 1);
       const int start = x;
-      while (x < w && !c.is_part(row[x])) ++x;
+      x = next_change(classes, x, w, 0);
       if (x > start) push_run(bg, start, x);
     }
     bg.row_begin[y + 1] = bg.count;

@@ -8,6 +8,7 @@
 #include "quadgrasp/geometry.hpp"
 #include "quadgrasp/image_view.hpp"
 #include "quadgrasp/plan_result.hpp"
+#include "quadgrasp/surface_normal.hpp"
 
 namespace quadgrasp {
 
@@ -32,8 +33,9 @@ float grey_orientation(std::uint8_t grey);
 Point2f grey_direction(std::uint8_t grey);
 
 // A part pixel is on the boundary when one of its 4-neighbours is not part (or off-frame).
-// Writes `boundary_image` from `part_mask` (segmentation.hpp values) and lists the boundary.
-void encode_boundary(const ImageView& part_mask, const PartSummary& part,
+// Writes `boundary_image` from `part_mask` (segmentation.hpp values) and lists the boundary;
+// `bits` is scratch for the normals (surface_normal.hpp).
+void encode_boundary(const ImageView& part_mask, const PartSummary& part, PartBits& bits,
                      const MutableImageView& boundary_image, BoundaryList& boundary);
 
 }  // namespace quadgrasp

@@ -27,6 +27,7 @@ struct Workspace {
   std::uint8_t part_mask_pixels[kMaxPixels];
   std::uint8_t boundary_image_pixels[kMaxPixels];
   SegmentationBuffers segmentation;
+  PartBits part_bits;
   BoundaryList boundary;
   NodePool windows;
   Candidate candidates[kMaxCandidatesPerLevel];
