@@ -71,7 +71,7 @@ void encode_boundary(const ImageView& mask, const PartSummary& part, PartBits& b
                                                           : std::uint8_t(1);
       row[x] = grey;
       boundary.pixels[boundary.count++] = {static_cast<std::uint16_t>(x),
-                                           static_cast<std::uint16_t>(y), grey};
+                                           static_cast<std::uint16_t>(y), grey, false};
     }
   }
 }

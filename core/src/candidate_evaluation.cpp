@@ -129,14 +129,14 @@ bool CandidateEvaluation::select(int level, float best_cost) {
   for (Candidate* c = first; c != last && chosen <= config_.alternatives; ++c) {
     if (chosen == 0 && c->cost >= best_cost) break;  // an earlier level did better
     if (!distinct_from_chosen(c->contacts, chosen)) continue;
+    if (fingers_collide(mask, c->contacts, config_)) {
+      ++result_.rejected.collision;
+      continue;
+    }
     // The march steps half a pixel, so a hair-thin gap could hide between two steps.
     if (segment_inside_fraction(workspace_.boundary_image(), c->contacts.p1, c->contacts.p2) <
         kMinimumInsideShare) {
       ++result_.rejected.leaves_part;
-      continue;
-    }
-    if (fingers_collide(mask, c->contacts, config_)) {
-      ++result_.rejected.collision;
       continue;
     }
     if (chosen == 0) {

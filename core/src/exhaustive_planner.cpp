@@ -19,7 +19,7 @@ float local_spread(const ImageView& boundary_image, int cx, int cy) {
     for (int x = cx - kWindowRadius; x <= cx + kWindowRadius; ++x) {
       if (!boundary_image.contains(x, y)) continue;
       const std::uint8_t grey = boundary_image.at(x, y);
-      if (grey != 0 && grey != 255) local[count++] = {0, 0, grey};
+      if (grey != 0 && grey != 255) local[count++] = {0, 0, grey, false};
     }
   }
   return axial_deviation(local, count);

@@ -27,10 +27,11 @@ bool is_boundary(const ImageView& image, int x, int y) {
   return grey != 0 && grey != 255;
 }
 
-// Where the bilinear indicator crosses 0.5 between a (inside) and b (outside) along a ray.
+// Where the bilinear indicator crosses 0.5 between a (inside) and b (outside) along a ray, to
+// 1/64 of the step: 0.008 px for the march, far below the outline's own quantisation.
 float crossing_between(const ImageView& image, Point2f origin, Point2f direction, float a,
                        float b) {
-  for (int i = 0; i < 8; ++i) {
+  for (int i = 0; i < 6; ++i) {
     const float middle = 0.5f * (a + b);
     const Point2f p = origin + middle * direction;
     if (part_indicator(image, p.x, p.y) >= 0.5f) a = middle;
@@ -109,7 +110,12 @@ float segment_inside_fraction(const ImageView& image, Point2f p1, Point2f p2) {
   int count = 0;
   for (int i = 0; i < n; ++i) {
     const float t = trim + (width - 2 * trim) * static_cast<float>(i) / static_cast<float>(n - 1);
-    count += part_indicator(image, p1.x + t * axis.x, p1.y + t * axis.y) >= 0.5f;
+    const Point2f p{p1.x + t * axis.x, p1.y + t * axis.y};
+    // Within an interior pixel's square at most the diagonal neighbour of the four bilinear
+    // corners can be outside, with weight <= 1/4: inside without the bilinear read.
+    const int px = nearest_pixel(p.x), py = nearest_pixel(p.y);
+    if (image.contains(px, py) && image.at(px, py) == 255) ++count;
+    else count += part_indicator(image, p.x, p.y) >= 0.5f;
   }
   return static_cast<float>(count) / static_cast<float>(n);
 }

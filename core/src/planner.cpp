@@ -16,12 +16,18 @@ constexpr int kContactsPerWindow = 32;
 void evaluate_level(Workspace& ws, std::uint32_t begin, std::uint32_t end,
                     CandidateEvaluation& evaluation, LevelStats& stats) {
   stats.windows = end - begin;
-  BoundaryPixel contacts[kContactsPerWindow];
+  std::uint32_t contacts[kContactsPerWindow];
   for (std::uint32_t n = begin; n < end; ++n) {
     const QuadWindow& window = ws.windows.nodes[n];
     const float spread = window_orientation_spread(ws.boundary, window);
     const int count = midline_contacts(ws.boundary, window, contacts, kContactsPerWindow);
-    for (int i = 0; i < count; ++i) evaluation.evaluate(contacts[i], spread, stats);
+    for (int i = 0; i < count; ++i) {
+      // Small windows' midlines meet pixels their parents' already sampled: try each once.
+      BoundaryPixel& contact = ws.boundary.pixels[contacts[i]];
+      if (contact.sampled) continue;
+      contact.sampled = true;
+      evaluation.evaluate(contact, spread, stats);
+    }
   }
 }
 

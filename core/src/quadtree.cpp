@@ -15,23 +15,24 @@ bool push_window(NodePool& pool, int x0, int y0, int x1, int y1, std::uint32_t b
   return true;
 }
 
-// Boundary pixels of one midline, as coordinates along it, reduced to one per crossing.
-int crossings_to_contacts(std::uint16_t* along, int count, bool vertical, int fixed,
-                          const BoundaryList& boundary, const QuadWindow& window,
-                          BoundaryPixel* out, int capacity, int written) {
-  std::sort(along, along + count);
+// A boundary pixel on a midline: its coordinate along the midline and its list index.
+struct MidlineHit {
+  std::uint16_t along;
+  std::uint32_t index;
+  bool operator<(const MidlineHit& other) const { return along < other.along; }
+};
+
+// Sorts the hits of one midline and writes the middle pixel of each run of adjacent hits.
+int hits_to_contacts(MidlineHit* hits, int count, std::uint32_t* out, int capacity,
+                     int written) {
+  std::sort(hits, hits + count);
   int run_start = 0;
   for (int i = 1; i <= count && written < capacity; ++i) {
-    if (i < count && along[i] <= along[i - 1] + 1) continue;
-    const std::uint16_t middle = along[(run_start + i - 1) / 2];
-    // Find the pixel itself again for its orientation code.
-    for (std::uint32_t k = window.begin; k < window.end; ++k) {
-      const BoundaryPixel& p = boundary.pixels[k];
-      if (vertical ? (p.x == fixed && p.y == middle) : (p.y == fixed && p.x == middle)) {
-        out[written++] = p;
-        break;
-      }
-    }
+    if (i < count && hits[i].along <= hits[i - 1].along + 1) continue;
+    const std::uint32_t middle = hits[(run_start + i - 1) / 2].index;
+    bool listed = false;  // the pixel where both midlines cross is one contact
+    for (int k = 0; k < written; ++k) listed |= out[k] == middle;
+    if (!listed) out[written++] = middle;
     run_start = i;
   }
   return written;
@@ -74,22 +75,20 @@ bool quadtree_expand(NodePool& pool, BoundaryList& boundary, std::uint32_t level
   return true;
 }
 
-int midline_contacts(const BoundaryList& boundary, const QuadWindow& window, BoundaryPixel* out,
-                     int capacity) {
+int midline_contacts(const BoundaryList& boundary, const QuadWindow& window,
+                     std::uint32_t* out, int capacity) {
   const int x_mid = window.x0 + (window.x1 - window.x0) / 2;
   const int y_mid = window.y0 + (window.y1 - window.y0) / 2;
-  std::uint16_t on_vertical[kMaxHeight];
-  std::uint16_t on_horizontal[kMaxWidth];
+  MidlineHit on_vertical[kMaxHeight];
+  MidlineHit on_horizontal[kMaxWidth];
   int vertical_count = 0, horizontal_count = 0;
   for (std::uint32_t k = window.begin; k < window.end; ++k) {
     const BoundaryPixel& p = boundary.pixels[k];
-    if (p.x == x_mid) on_vertical[vertical_count++] = p.y;
-    if (p.y == y_mid) on_horizontal[horizontal_count++] = p.x;
+    if (p.x == x_mid) on_vertical[vertical_count++] = {p.y, k};
+    if (p.y == y_mid) on_horizontal[horizontal_count++] = {p.x, k};
   }
-  int written = crossings_to_contacts(on_vertical, vertical_count, true, x_mid, boundary, window,
-                                      out, capacity, 0);
-  return crossings_to_contacts(on_horizontal, horizontal_count, false, y_mid, boundary, window,
-                               out, capacity, written);
+  const int written = hits_to_contacts(on_vertical, vertical_count, out, capacity, 0);
+  return hits_to_contacts(on_horizontal, horizontal_count, out, capacity, written);
 }
 
 }  // namespace quadgrasp

@@ -37,10 +37,10 @@ TEST_CASE("the boundary image holds 0 outside, 255 inside and orientations on th
 
 TEST_CASE("orientation wraps at 0/pi: a straight edge near 0 is straight, not maximal spread") {
   BoundaryPixel edge[10];
-  for (int i = 0; i < 10; ++i) edge[i] = {0, 0, std::uint8_t(i % 2 ? 1 : 254)};
+  for (int i = 0; i < 10; ++i) edge[i] = {0, 0, std::uint8_t(i % 2 ? 1 : 254), false};
   CHECK(axial_deviation(edge, 10) < 0.02f);  // radians
   BoundaryPixel corner[10];
-  for (int i = 0; i < 10; ++i) corner[i] = {0, 0, std::uint8_t(i % 2 ? 1 : 128)};
+  for (int i = 0; i < 10; ++i) corner[i] = {0, 0, std::uint8_t(i % 2 ? 1 : 128), false};
   CHECK(axial_deviation(corner, 10) == Approx(std::sqrt(2.0f) / 2).margin(0.02));
   for (auto& p : corner) p.grey = 64;
   CHECK(axial_deviation(corner, 10) == Approx(0).margin(1e-3));

@@ -16,6 +16,7 @@ struct BoundaryPixel {
   std::uint16_t x;
   std::uint16_t y;
   std::uint8_t grey;  // orientation code, 1..254
+  bool sampled;       // already tried as a first contact in this plan
 };
 
 struct BoundaryList {
