@@ -5,6 +5,7 @@ project(quadgrasp VERSION 0.1.0 LANGUAGES CXX)
 option(QUADGRASP_BUILD_PORTS "Build ports/ (host and SocketCAN) and the programs" ON)
 option(QUADGRASP_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(QUADGRASP_BUILD_BENCH "Build bench/" ON)
+option(QUADGRASP_SANITIZE "Build everything with AddressSanitizer and UBSan (tests)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,6 +17,10 @@ endif()
 # Same image, same grasp on every target: no fused multiply-add contraction and no
 # fast-math anywhere (docs/determinism.md).
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math)
+if(QUADGRASP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(hal)
