@@ -112,3 +112,50 @@ TEST_CASE("early stopping returns at the first level with a grasp; exhaustive se
   deep.early_stopping = false;
   CHECK(plan_on(canvas, deep).grasp.cost <= quick.grasp.cost);
 }
+
+TEST_CASE("segmentation: parts are 8-connected, background 4-connected") {
+  // Two squares that touch only at one corner pixel are one part.
+  Canvas diagonal(120, 100);
+  for (int y = 20; y < 50; ++y)
+    for (int x = 20; x < 50; ++x) diagonal.at(x, y) = 255;
+  for (int y = 50; y < 80; ++y)
+    for (int x = 50; x < 80; ++x) diagonal.at(x, y) = 255;
+  PlanResult r = plan_on(diagonal);
+  CHECK(r.part.parts_in_view == 1);
+  CHECK(r.part.area_px == 2 * 30 * 30);
+  // A square ring whose only opening is a diagonal step: its inside is a hole, and is filled.
+  Canvas ring(100, 100);
+  for (int y = 20; y < 80; ++y)
+    for (int x = 20; x < 80; ++x)
+      if (x < 24 || x >= 76 || y < 24 || y >= 76) ring.at(x, y) = 255;
+  for (int y = 20; y < 24; ++y) ring.at(50 + (y - 20), y) = 0;  // cut the top wall...
+  for (int y = 20; y < 24; ++y) ring.at(51 + (y - 20), y) = 255;  // ...diagonally: 8-connected
+  r = plan_on(ring);
+  // Of the four cut pixels only the one open to the outside stays background.
+  CHECK(r.part.area_px == 60 * 60 - 1);
+}
+
+TEST_CASE("segmentation: an island inside a hole joins the part that surrounds it") {
+  Canvas canvas(160, 160);
+  canvas.fill_circle(80, 80, 60);
+  canvas.fill_circle(80, 80, 35, 0);
+  canvas.fill_circle(80, 80, 10);
+  const PlanResult r = plan_on(canvas);
+  CHECK(r.part.parts_in_view == 1);
+  CHECK(r.part.area_px == Approx(3.14159 * 60 * 60).epsilon(0.02));
+  CHECK(r.status == Status::Ok);
+}
+
+TEST_CASE("segmentation: the centroid and box of the part are exact") {
+  Canvas canvas(100, 80);
+  for (int y = 10; y < 30; ++y)
+    for (int x = 20; x < 61; ++x) canvas.at(x, y) = 200;
+  const PlanResult r = plan_on(canvas);
+  CHECK(r.part.binary_input);
+  CHECK(r.part.min_x == 20);
+  CHECK(r.part.max_x == 60);
+  CHECK(r.part.min_y == 10);
+  CHECK(r.part.max_y == 29);
+  CHECK(r.part.centroid.x == Approx(40.0));
+  CHECK(r.part.centroid.y == Approx(19.5));
+}
