@@ -15,6 +15,8 @@ enum class GripperFault : unsigned char {
   BusOff,          // the bus went off (CAN error frame)
   Protocol,        // the device answered something unexpected (abort, wrong object)
   InvalidArgument, // a width or speed out of the gripper's range
+  MotionTimeout,   // a move or grasp did not finish within its time limit
+  Busy,            // another action (e.g. bring-up) is still running; try after it ends
 };
 
 enum class GraspOutcome : unsigned char {
@@ -60,6 +62,7 @@ class Gripper {
   ~Gripper() = default;
 };
 
+// Stable lower_snake_case names ("comm_lost", "gripped", ...) for logs and reports; never null.
 const char* fault_name(GripperFault fault);
 const char* outcome_name(GraspOutcome outcome);
 

@@ -1,0 +1,48 @@
+#pragma once
+// Everything the gripper master needs to know about one CiA 402 gripper and the bus timing.
+// Defaults suit a 70 mm stroke gripper with a 1 um encoder resolution; check the drive's EDS.
+#include <cstdint>
+
+namespace quadgrasp::canopen {
+
+struct MasterConfig {
+  std::uint8_t node = 12;          // the drive's node id, 1..127
+  std::uint8_t master_node = 0x7F; // the id our own heartbeat is produced under (0x700 + id)
+
+  // Geometry: jaw opening in mm <-> position in device counts.
+  float counts_per_mm = 1000.0f;
+  float min_width_mm = 0.0f;       // fully closed
+  float max_width_mm = 70.0f;      // fully open
+  float max_speed_mm_s = 80.0f;
+  float acceleration_mm_s2 = 300.0f;
+  float move_current_limit = 1.0f; // share of the rated current (0x6073) for plain moves
+
+  // Heartbeats (CiA 301 0x1017 / 0x1016) and the drive's reaction to losing us (0x6007).
+  std::uint16_t drive_heartbeat_ms = 50;      // the drive produces every ...
+  std::uint16_t drive_heartbeat_timeout_ms = 150;  // we declare it lost after this silence
+  std::uint16_t master_heartbeat_ms = 50;     // we produce every ...
+  std::uint16_t drive_consumer_timeout_ms = 250;   // the drive stops after this silence of ours
+  std::int16_t abort_connection_option = 3;   // 0x6007 (3 = quick stop); -1: leave it alone
+
+  // Request deadlines and retry bounds: nothing waits forever.
+  std::uint32_t sdo_timeout_ms = 50;
+  bool reset_communication = true;   // NMT reset communication first, then wait for boot-up
+  std::uint32_t boot_timeout_ms = 1000;
+  std::uint8_t fault_reset_tries = 3;
+  std::uint8_t max_enable_steps = 16;  // statusword reads on the way to Operation Enabled
+  std::uint32_t poll_interval_ms = 5;  // statusword / position polling during motion
+  std::uint32_t ack_timeout_ms = 200;  // set-point acknowledge after a new set-point
+  std::uint32_t motion_margin_ms = 1000;  // added to distance / speed for a move's time limit
+  std::uint32_t send_timeout_us = 2000;
+
+  // Grasp decision (libfranka-like): jaws count as stopped once they moved less than
+  // still_mm during settle_ms; within closed_tolerance_mm of min_width_mm means "no part".
+  float still_mm = 0.05f;
+  std::uint32_t settle_ms = 50;
+  float closed_tolerance_mm = 0.5f;
+};
+
+// Null when the configuration is usable, else a phrase naming the bad field.
+const char* config_problem(const MasterConfig& config);
+
+}  // namespace quadgrasp::canopen

@@ -1,0 +1,22 @@
+#pragma once
+// Opens a Linux SocketCAN raw socket (PF_CAN, SOCK_RAW, CAN_RAW) on an interface by name, with
+// receive filters for one node's COB-IDs and the error frames a master must know about.
+#include <cstdint>
+
+#include "quadgrasp/socketcan/fd_can_transport.hpp"
+
+namespace quadgrasp::socketcan {
+
+// Which frames a socket receives (besides error frames).
+enum class CanRole : std::uint8_t {
+  Master,  // a master of node N: its SDO answers, EMCY and heartbeat
+  Device,  // node N itself: NMT, its SDO requests, and every heartbeat (to watch the master's)
+  Monitor, // everything
+};
+
+// Opens `iface` for `role` of node `node`. On failure returns false and writes one line for a
+// person into `error` (no such interface; no CAN support in the kernel; permission denied ...).
+bool open_socketcan(const char* iface, std::uint8_t node, CanRole role, FdCanTransport& transport,
+                    char* error, std::uint32_t error_size);
+
+}  // namespace quadgrasp::socketcan

@@ -1,0 +1,181 @@
+// The simulator's life cycle: NMT, heartbeats both ways, jaw motion and faults.
+#include "quadgrasp/gripper_sim/cia402_gripper_sim.hpp"
+
+#include <cmath>
+
+#include "quadgrasp/canopen/cob_id.hpp"
+#include "quadgrasp/canopen/frames.hpp"
+
+namespace quadgrasp::gripper_sim {
+
+using canopen::NmtState;
+using canopen::cia402::DriveState;
+namespace sw = canopen::cia402::statusword;
+
+Cia402GripperSim::Cia402GripperSim(const SimConfig& config) : config_(config) {
+  position_ = static_cast<std::int32_t>(std::lround(config.start_width_mm * config.counts_per_mm));
+  position_exact_ = position_;
+  target_ = position_;
+}
+
+void Cia402GripperSim::power_on(std::uint64_t now_us) { boot(now_us, true); }
+
+void Cia402GripperSim::boot(std::uint64_t now_us, bool reset_application) {
+  last_step_us_ = now_us;
+  heartbeat_ms_ = 0;
+  consumer_ = 0;
+  master_seen_ = false;
+  if (reset_application) {
+    drive_ = DriveState::SwitchOnDisabled;
+    controlword_ = 0;
+    mode_ = 0;
+    moving_ = false;
+    target_reached_ = true;
+    set_point_ack_ = false;
+    error_code_ = 0;
+    error_register_ = 0;
+    abort_option_ = 1;
+    max_current_ = 1000;
+  }
+  push(canopen::heartbeat_frame(config_.node, NmtState::BootUp));
+  nmt_ = NmtState::PreOperational;
+  if (reset_application && faults_.boot_fault_resets > 0) {
+    fault_resets_left_ = faults_.boot_fault_resets;
+    enter_fault(faults_.boot_fault_code);
+  }
+}
+
+void Cia402GripperSim::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
+  if (dead_ || frame.error || frame.extended || frame.rtr) return;
+  if (frame.id == canopen::kNmtCobId) {
+    on_nmt(frame, now_us);
+  } else if (frame.id == canopen::sdo_request_cob_id(config_.node)) {
+    on_sdo(frame, now_us);
+  } else if ((frame.id & 0x780) == canopen::kHeartbeatBase && frame.dlc == 1 && consumer_ != 0 &&
+             frame.id == canopen::heartbeat_cob_id(static_cast<std::uint8_t>((consumer_ >> 16) & 0x7F))) {
+    master_seen_ = true;
+    master_seen_us_ = now_us;
+  }
+}
+
+void Cia402GripperSim::on_nmt(const hal::CanFrame& frame, std::uint64_t now_us) {
+  if (frame.dlc != 2 || (frame.data[1] != 0 && frame.data[1] != config_.node)) return;
+  switch (static_cast<canopen::NmtCommand>(frame.data[0])) {
+    case canopen::NmtCommand::Start: nmt_ = NmtState::Operational; break;
+    case canopen::NmtCommand::Stop: nmt_ = NmtState::Stopped; break;
+    case canopen::NmtCommand::EnterPreOperational: nmt_ = NmtState::PreOperational; break;
+    case canopen::NmtCommand::ResetNode: boot(now_us, true); break;
+    case canopen::NmtCommand::ResetCommunication: boot(now_us, false); break;
+  }
+}
+
+void Cia402GripperSim::step(std::uint64_t now_us) {
+  if (dead_) return;
+  move_jaws(now_us);
+  watch_master(now_us);
+  if (dead_) return;
+  if (heartbeat_ms_ != 0 && now_us >= next_heartbeat_us_) {
+    push(canopen::heartbeat_frame(config_.node, nmt_));
+    next_heartbeat_us_ = now_us + heartbeat_ms_ * 1000ull;
+  }
+}
+
+void Cia402GripperSim::move_jaws(std::uint64_t now_us) {
+  const double dt = static_cast<double>(now_us - last_step_us_) * 1e-6;
+  last_step_us_ = now_us;
+  const bool halted = (controlword_ & canopen::cia402::controlword::Halt) != 0;
+  if (!moving_ || drive_ != DriveState::OperationEnabled || halted) {
+    velocity_ = 0;
+    if (halted && moving_) {
+      moving_ = false;
+      target_reached_ = true;  // CiA 402: with halt, "target reached" means "stopped"
+    }
+    return;
+  }
+  const double direction = target_ > position_exact_ ? 1.0 : -1.0;
+  double next = position_exact_ + direction * static_cast<double>(profile_velocity_) * dt;
+  const bool arrived = direction > 0 ? next >= target_ : next <= target_;
+  if (arrived) next = target_;
+  if (config_.part_width_mm >= 0 && direction < 0) {
+    const double part = config_.part_width_mm * config_.counts_per_mm;
+    if (position_exact_ >= part && next <= part) {
+      next = part;
+      stalled_ = true;
+    }
+  }
+  position_exact_ = next;
+  position_ = static_cast<std::int32_t>(std::lround(next));
+  velocity_ = stalled_ ? 0 : static_cast<std::int32_t>(direction * profile_velocity_);
+  if (arrived && !stalled_) {
+    moving_ = false;
+    target_reached_ = true;
+    velocity_ = 0;
+  }
+  if (std::abs(position_ - move_start_) >= static_cast<std::int32_t>(config_.counts_per_mm)) {
+    if (faults_.go_silent_when_moving) dead_ = true;
+    if (faults_.emcy_during_move != 0) enter_fault(faults_.emcy_during_move);
+  }
+}
+
+void Cia402GripperSim::watch_master(std::uint64_t now_us) {
+  const std::uint32_t timeout_ms = consumer_ & 0xFFFF;
+  if (!master_seen_ || timeout_ms == 0 || now_us <= master_seen_us_ + timeout_ms * 1000ull) return;
+  master_seen_ = false;  // one reaction per loss
+  canopen::Emcy emcy;
+  emcy.error_code = canopen::emcy_code::HeartbeatError;
+  emcy.error_register = 0x11;  // generic + communication
+  push(canopen::emcy_frame(config_.node, emcy));
+  // 0x6007: 1 fault, 2 disable voltage, 3 quick stop.
+  if (abort_option_ == 1) {
+    enter_fault(canopen::emcy_code::HeartbeatError);
+  } else if (abort_option_ == 2) {
+    drive_ = DriveState::SwitchOnDisabled;
+    moving_ = false;
+  } else if (abort_option_ == 3 && drive_ == DriveState::OperationEnabled) {
+    drive_ = DriveState::QuickStopActive;
+    moving_ = false;
+  }
+}
+
+void Cia402GripperSim::enter_fault(std::uint16_t emcy_code) {
+  drive_ = DriveState::Fault;
+  moving_ = false;
+  velocity_ = 0;
+  error_code_ = emcy_code;
+  error_register_ = 0x01;
+  canopen::Emcy emcy;
+  emcy.error_code = emcy_code;
+  emcy.error_register = error_register_;
+  push(canopen::emcy_frame(config_.node, emcy));
+}
+
+void Cia402GripperSim::inject_fault(std::uint16_t emcy_code) { enter_fault(emcy_code); }
+
+std::uint16_t Cia402GripperSim::statusword() const {
+  std::uint16_t word = canopen::cia402::state_bits(drive_);
+  word |= 1u << 4;  // voltage enabled
+  word |= 1u << 9;  // remote: the controlword is obeyed
+  if (target_reached_) word |= sw::TargetReached;
+  if (stalled_) word |= sw::InternalLimit;
+  if (set_point_ack_) word |= sw::SetPointAcknowledge;
+  return word;
+}
+
+void Cia402GripperSim::push(const hal::CanFrame& frame) {
+  if (out_count_ == sizeof outbox_ / sizeof outbox_[0]) {
+    ++dropped_;
+    return;
+  }
+  outbox_[(out_head_ + out_count_) % 32] = frame;
+  ++out_count_;
+}
+
+bool Cia402GripperSim::pop(hal::CanFrame& frame) {
+  if (out_count_ == 0) return false;
+  frame = outbox_[out_head_];
+  out_head_ = static_cast<std::uint8_t>((out_head_ + 1) % 32);
+  --out_count_;
+  return true;
+}
+
+}  // namespace quadgrasp::gripper_sim

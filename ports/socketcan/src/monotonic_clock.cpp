@@ -1,0 +1,13 @@
+#include "quadgrasp/socketcan/monotonic_clock.hpp"
+
+#include <ctime>
+
+namespace quadgrasp::socketcan {
+
+std::uint64_t MonotonicClock::now_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::uint64_t>(ts.tv_sec) * 1000000u + static_cast<std::uint64_t>(ts.tv_nsec) / 1000u;
+}
+
+}  // namespace quadgrasp::socketcan

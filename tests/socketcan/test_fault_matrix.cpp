@@ -1,0 +1,359 @@
+// The fault matrix: the real master against the real simulator over a socketpair, one failure
+// at a time. Each case must end in its named error within its deadline (bus time), never hang.
+#include <catch2/catch.hpp>
+
+#include <optional>
+#include <stdexcept>
+
+#include "bus_bench.hpp"
+
+using namespace quadgrasp;
+using hal::GraspOutcome;
+using hal::GripperFault;
+using test::BusBench;
+using test::grasp_of;
+
+namespace {
+bool contains(const char* text, const char* part) { return std::string(text).find(part) != std::string::npos; }
+}  // namespace
+
+TEST_CASE("bring-up reaches operation enabled and reports the jaw width", "[matrix]") {
+  BusBench bench;
+  REQUIRE(bench.bring_up());
+  CHECK(bench.sim.drive_state() == canopen::cia402::DriveState::OperationEnabled);
+  CHECK(bench.sim.nmt_state() == canopen::NmtState::Operational);
+  CHECK(bench.master->state().width_mm == Approx(70.0f));
+  CHECK(bench.master->state().fault == GripperFault::None);
+}
+
+TEST_CASE("bring-up puts the documented frames on the bus, in order", "[matrix]") {
+  BusBench bench;
+  REQUIRE(bench.bring_up());
+  std::vector<std::string> requests;
+  for (const std::string& f : bench.seen_by_sim)
+    if (f.rfind("77F#", 0) != 0) requests.push_back(f);  // leave out our periodic heartbeat
+  const std::vector<std::string> expected = {
+      "000#820C",              // reset communication
+      "60C#2B17100032000000",  // drive heartbeat every 50 ms
+      "60C#23161001FA007F00",  // drive watches node 0x7F, 250 ms
+      "60C#2B07600003000000",  // on loss of us: quick stop
+      "60C#2F60600001000000",  // profile position
+      "60C#2381600080380100",  // profile velocity 80 mm/s = 80000 counts/s
+      "60C#23836000E0930400",  // acceleration 300 mm/s^2
+      "60C#23846000E0930400",  // deceleration
+      "60C#2B736000E8030000",  // current limit 1000 per mille
+      "60C#4061600000000000",  // check the mode took
+      "000#010C",              // NMT start
+      "60C#4041600000000000", "60C#2B40600006000000",  // shutdown
+      "60C#4041600000000000", "60C#2B40600007000000",  // switch on
+      "60C#4041600000000000", "60C#2B4060000F000000",  // enable operation
+      "60C#4041600000000000", "60C#4064600000000000",  // enabled; read the position
+  };
+  CHECK(requests == expected);
+  // And our own heartbeat, once the drive watches it.
+  CHECK(std::count(bench.seen_by_sim.begin(), bench.seen_by_sim.end(), "77F#05") >= 1);
+}
+
+TEST_CASE("no answer at all: no boot-up within the boot timeout", "[matrix]") {
+  BusBench bench;
+  bench.sim_powered = false;
+  REQUIRE(bench.master->reference());
+  const std::uint64_t took = bench.run_until_idle();
+  CHECK(bench.master->state().fault == GripperFault::CommTimeout);
+  CHECK(took <= bench.master_config.boot_timeout_ms + 5);
+  CHECK(contains(bench.master->error(), "no boot-up"));
+}
+
+TEST_CASE("no SDO answer: the first request times out at its deadline", "[matrix]") {
+  BusBench bench;
+  bench.sim.faults().silent_sdo = true;
+  bench.sim.power_on(bench.now_us);
+  REQUIRE(bench.master->reference());
+  const std::uint64_t took = bench.run_until_idle();
+  CHECK(bench.master->state().fault == GripperFault::CommTimeout);
+  CHECK(took <= bench.master_config.sdo_timeout_ms + 10);
+  CHECK(contains(bench.master->error(), "no SDO answer for 0x1017/00"));
+}
+
+TEST_CASE("SDO abort: named with its code and object", "[matrix]") {
+  BusBench bench;
+  bench.sim.faults().abort_index = 0x6073;
+  bench.sim.faults().abort_code = 0x06090031;
+  CHECK_FALSE(bench.bring_up());
+  CHECK(bench.master->state().fault == GripperFault::Protocol);
+  CHECK(bench.master->state().fault_code == 0x06090031);
+  CHECK(contains(bench.master->error(), "0x6073/00: 0x06090031 value of parameter too high"));
+}
+
+TEST_CASE("an abort of the optional abort-connection object is tolerated", "[matrix]") {
+  BusBench bench;
+  bench.sim.faults().abort_index = 0x6007;
+  CHECK(bench.bring_up());
+}
+
+TEST_CASE("wrong echoed index is a protocol error", "[matrix]") {
+  BusBench bench;
+  bench.sim.faults().wrong_echo_index = 0x6061;
+  CHECK_FALSE(bench.bring_up());
+  CHECK(bench.master->state().fault == GripperFault::Protocol);
+  CHECK(contains(bench.master->error(), "0x6061/00 answer rejected: wrong_object"));
+}
+
+TEST_CASE("short DLC answer is not read and counted", "[matrix]") {
+  BusBench bench;
+  bench.sim.faults().short_dlc_index = 0x6041;
+  CHECK_FALSE(bench.bring_up());
+  CHECK(bench.master->state().fault == GripperFault::Protocol);
+  CHECK(contains(bench.master->error(), "malformed_response"));
+  CHECK(bench.master->counters().malformed == 1);
+}
+
+TEST_CASE("fault bit at bring-up: reset once, then enabled", "[matrix]") {
+  BusBench bench;
+  bench.sim.faults().boot_fault_resets = 1;  // the first reset fails, the second clears it
+  REQUIRE(bench.bring_up());
+  CHECK(bench.sim.drive_state() == canopen::cia402::DriveState::OperationEnabled);
+  CHECK(std::count(bench.seen_by_sim.begin(), bench.seen_by_sim.end(), "60C#2B40600080000000") == 2);
+}
+
+TEST_CASE("fault bit that never clears: bounded tries, then device fault", "[matrix]") {
+  BusBench bench;
+  bench.sim.faults().boot_fault_resets = 255;
+  bench.sim.faults().boot_fault_code = 0x4310;
+  CHECK_FALSE(bench.bring_up());
+  CHECK(bench.master->state().fault == GripperFault::DeviceFault);
+  CHECK(bench.master->state().fault_code == 0x4310);
+  CHECK(contains(bench.master->error(), "stays in fault after 3 resets"));
+  CHECK(std::count(bench.seen_by_sim.begin(), bench.seen_by_sim.end(), "60C#2B40600080000000") == 3);
+}
+
+TEST_CASE("EMCY during a move: device fault with the EMCY code, then recovery", "[matrix]") {
+  BusBench bench;
+  REQUIRE(bench.bring_up());
+  bench.sim.faults().emcy_during_move = 0x2310;
+  REQUIRE(bench.master->move(20.0f, 40.0f));
+  const std::uint64_t took = bench.run_until_idle();
+  CHECK(took < 100);  // 1 mm at 40 mm/s is 25 ms; the EMCY is seen at the next step
+  CHECK(bench.master->state().fault == GripperFault::DeviceFault);
+  CHECK(bench.master->state().fault_code == 0x2310);
+  CHECK(contains(bench.master->error(), "EMCY 0x2310 (continuous over-current)"));
+  CHECK_FALSE(bench.master->move(30.0f, 40.0f));  // refused until bring-up again
+
+  bench.sim.faults().emcy_during_move = 0;
+  REQUIRE(bench.master->reference());
+  bench.run_until_idle();
+  CHECK(bench.master->state().referenced);
+  REQUIRE(bench.master->move(30.0f, 40.0f));
+  bench.run_until_idle();
+  CHECK(bench.master->state().fault == GripperFault::None);
+  CHECK(bench.master->state().width_mm == Approx(30.0f).margin(0.01));
+}
+
+TEST_CASE("heartbeat lost mid-grasp: comm lost within the consumer time", "[matrix]") {
+  BusBench bench;
+  REQUIRE(bench.bring_up());
+  bench.sim.faults().go_silent_when_moving = true;
+  REQUIRE(bench.master->grasp(grasp_of(30.0f)));
+  const std::uint64_t took = bench.run_until_idle();
+  // Silent 25 ms in (1 mm at 40 mm/s); an SDO may time out first (50 ms), else the heartbeat.
+  CHECK(took <= 25u + bench.master_config.drive_heartbeat_timeout_ms + 10u);
+  const GripperFault fault = bench.master->state().fault;
+  CHECK((fault == GripperFault::CommLost || fault == GripperFault::CommTimeout));
+  CHECK(bench.master->state().grasp == GraspOutcome::Failed);
+  CHECK_FALSE(bench.master->state().moving);
+  CHECK_FALSE(bench.master->grasp(grasp_of(30.0f)));
+}
+
+TEST_CASE("heartbeat lost while idle: comm lost, set-points refused", "[matrix]") {
+  BusBench bench;
+  REQUIRE(bench.bring_up());
+  bench.run_for(100);
+  bench.sim_powered = false;  // the drive dies quietly
+  const std::uint64_t before = bench.now_us;
+  while (bench.master->state().fault == GripperFault::None && bench.now_us - before < 1000000) bench.tick();
+  CHECK(bench.master->state().fault == GripperFault::CommLost);
+  CHECK((bench.now_us - before) / 1000 <= bench.master_config.drive_heartbeat_timeout_ms + 2u);
+  CHECK(contains(bench.master->error(), "no heartbeat for 150 ms"));
+  CHECK_FALSE(bench.master->move(10.0f, 10.0f));
+}
+
+TEST_CASE("part present: gripped inside the epsilon window", "[matrix]") {
+  gripper_sim::SimConfig sim;
+  sim.part_width_mm = 30.4f;
+  BusBench bench(sim);
+  REQUIRE(bench.bring_up());
+  REQUIRE(bench.master->grasp(grasp_of(30.0f)));
+  const std::uint64_t took = bench.run_until_idle();
+  CHECK(bench.master->state().grasp == GraspOutcome::Gripped);
+  CHECK(bench.master->state().gripped);
+  CHECK(bench.master->state().width_mm == Approx(30.4f).margin(0.01));
+  CHECK(took >= 1000);  // 39.6 mm at 40 mm/s, then the settle time
+  CHECK(took <= 1000 + 50 + 40);
+  CHECK(bench.seen_by_sim.end() != std::find(bench.seen_by_sim.begin(), bench.seen_by_sim.end(),
+                                             "60C#2B736000F4010000"));  // 500 per mille
+  // Release opens again with the plain-move current limit.
+  REQUIRE(bench.master->release(60.0f, 40.0f));
+  bench.run_until_idle();
+  CHECK(bench.master->state().width_mm == Approx(60.0f).margin(0.01));
+  CHECK_FALSE(bench.master->state().gripped);
+}
+
+TEST_CASE("part of the wrong size: failed, with the window in the message", "[matrix]") {
+  gripper_sim::SimConfig sim;
+  sim.part_width_mm = 40.0f;
+  BusBench bench(sim);
+  REQUIRE(bench.bring_up());
+  REQUIRE(bench.master->grasp(grasp_of(30.0f)));
+  bench.run_until_idle();
+  CHECK(bench.master->state().grasp == GraspOutcome::Failed);
+  CHECK(bench.master->state().fault == GripperFault::None);
+  CHECK(contains(bench.master->error(), "jaws stopped at 40.00 mm, outside the accepted [29.00, 31.00] mm"));
+}
+
+TEST_CASE("part missing: the jaws close fully and report no part", "[matrix]") {
+  BusBench bench;
+  REQUIRE(bench.bring_up());
+  REQUIRE(bench.master->grasp(grasp_of(30.0f)));
+  const std::uint64_t took = bench.run_until_idle();
+  CHECK(bench.master->state().grasp == GraspOutcome::NoPart);
+  CHECK_FALSE(bench.master->state().gripped);
+  CHECK(bench.master->state().width_mm == Approx(0.0f).margin(0.01));
+  CHECK(took <= 70 * 1000 / 40 + 40);
+}
+
+TEST_CASE("a grasp never lasts longer than its timeout", "[matrix]") {
+  gripper_sim::SimConfig sim;
+  sim.part_width_mm = 30.0f;
+  BusBench bench(sim);
+  REQUIRE(bench.bring_up());
+  REQUIRE(bench.master->grasp(grasp_of(30.0f, 300)));
+  const std::uint64_t took = bench.run_until_idle();
+  CHECK(took <= 301);
+  CHECK(bench.master->state().fault == GripperFault::MotionTimeout);
+  CHECK(bench.master->state().grasp == GraspOutcome::Failed);
+  // A timeout leaves the drive enabled: the next command may go.
+  REQUIRE(bench.master->move(50.0f, 40.0f));
+  bench.run_until_idle();
+  CHECK(bench.master->state().width_mm == Approx(50.0f).margin(0.01));
+}
+
+TEST_CASE("bus-off error frame: bus off fault during a move", "[matrix]") {
+  BusBench bench;
+  REQUIRE(bench.bring_up());
+  REQUIRE(bench.master->move(10.0f, 40.0f));
+  bench.run_for(100);
+  struct can_frame error{};
+  error.can_id = CAN_ERR_FLAG | CAN_ERR_BUSOFF;
+  error.len = CAN_ERR_DLC;
+  bench.inject(error);
+  bench.run_for(2);
+  CHECK(bench.master->state().fault == GripperFault::BusOff);
+  CHECK_FALSE(bench.master->busy());
+  CHECK(contains(bench.master->error(), "bus-off"));
+}
+
+TEST_CASE("error-passive and no-ACK frames are counted, not fatal", "[matrix]") {
+  BusBench bench;
+  REQUIRE(bench.bring_up());
+  struct can_frame passive{};
+  passive.can_id = CAN_ERR_FLAG | CAN_ERR_CRTL;
+  passive.len = CAN_ERR_DLC;
+  passive.data[1] = CAN_ERR_CRTL_TX_PASSIVE;
+  bench.inject(passive);
+  struct can_frame no_ack{};
+  no_ack.can_id = CAN_ERR_FLAG | CAN_ERR_ACK;
+  no_ack.len = CAN_ERR_DLC;
+  bench.inject(no_ack);
+  bench.run_for(5);
+  CHECK(bench.master->counters().error_passive == 1);
+  CHECK(bench.master->counters().no_ack == 1);
+  CHECK(bench.master->state().fault == GripperFault::None);
+}
+
+TEST_CASE("frames from other nodes are counted and ignored", "[matrix]") {
+  BusBench bench;
+  bench.sim.power_on(bench.now_us);
+  REQUIRE(bench.master->reference());
+  for (int i = 0; i < 30; ++i) {
+    bench.inject("58D#4B41600008020000");  // node 13's SDO answer for the statusword: fault!
+    bench.inject("08D#1023010000000000");  // node 13's EMCY
+    bench.inject("70D#00");                // node 13 boots
+    bench.inject("18C#3706000000000000");  // a TPDO we did not configure
+    bench.tick();
+  }
+  bench.run_until_idle();
+  CHECK(bench.master->state().referenced);
+  CHECK(bench.master->state().fault == GripperFault::None);
+  CHECK(bench.master->counters().foreign == 120);
+  // An extended-id frame that happens to carry our SDO id is not an SDO answer either.
+  hal::CanFrame extended = test::frame_from_text("58C#4B41600008020000");
+  extended.extended = true;
+  struct can_frame record;
+  socketcan::to_linux(extended, record);
+  bench.inject(record);
+  bench.run_for(2);
+  CHECK(bench.master->counters().foreign == 121);
+  CHECK(bench.master->state().fault == GripperFault::None);
+}
+
+TEST_CASE("a drive reboot (boot-up while operational) is comm lost", "[matrix]") {
+  BusBench bench;
+  REQUIRE(bench.bring_up());
+  bench.sim.power_on(bench.now_us);
+  bench.run_for(3);
+  CHECK(bench.master->state().fault == GripperFault::CommLost);
+  CHECK(contains(bench.master->error(), "boot-up"));
+}
+
+TEST_CASE("commands before bring-up, during it, or out of range are refused", "[matrix]") {
+  BusBench bench;
+  CHECK_FALSE(bench.master->move(10.0f, 10.0f));
+  CHECK(bench.master->state().fault == GripperFault::NotReferenced);
+  bench.sim.power_on(bench.now_us);
+  REQUIRE(bench.master->reference());
+  bench.tick();
+  CHECK_FALSE(bench.master->grasp(grasp_of(30.0f)));
+  CHECK(bench.master->state().fault == GripperFault::Busy);
+  bench.run_until_idle();
+  CHECK(bench.master->state().fault == GripperFault::None);
+  CHECK_FALSE(bench.master->move(71.0f, 10.0f));
+  CHECK(bench.master->state().fault == GripperFault::InvalidArgument);
+  CHECK_FALSE(bench.master->grasp(hal::GraspRequest{30.0f, 10.0f, 1.5f, 1.0f, 1.0f, 1000}));
+  CHECK(contains(bench.master->error(), "force 1.500"));
+  REQUIRE(bench.master->move(10.0f, 40.0f));  // an argument error does not stick
+  bench.run_until_idle();
+  CHECK(bench.master->state().width_mm == Approx(10.0f).margin(0.01));
+}
+
+TEST_CASE("stop halts a move where the jaws are", "[matrix]") {
+  BusBench bench;
+  REQUIRE(bench.bring_up());
+  REQUIRE(bench.master->move(10.0f, 40.0f));
+  bench.run_for(200);
+  bench.master->stop();
+  bench.run_until_idle();
+  const float stopped_at = bench.sim.width_mm();
+  CHECK(stopped_at < 70.0f - 5.0f);
+  CHECK(stopped_at > 10.0f + 5.0f);
+  bench.run_for(200);
+  CHECK(bench.sim.width_mm() == Approx(stopped_at));
+}
+
+TEST_CASE("the simulated drive stops when the master falls silent", "[matrix]") {
+  BusBench bench;
+  REQUIRE(bench.bring_up());
+  REQUIRE(bench.master->move(5.0f, 20.0f));
+  bench.run_for(100);
+  // The master process dies: nothing steps it any more, the drive's consumer time (250 ms) runs.
+  for (int i = 0; i < 400; ++i) {
+    bench.now_us += 1000;
+    hal::CanFrame f;
+    while (bench.sim_end.receive(f, 0) == hal::TransportStatus::Ok) bench.sim.on_frame(f, bench.now_us);
+    bench.sim.step(bench.now_us);
+    while (bench.sim.pop(f)) bench.sim_end.send(f, 0);
+  }
+  CHECK(bench.sim.drive_state() == canopen::cia402::DriveState::QuickStopActive);
+  const float width = bench.sim.width_mm();
+  CHECK(width > 5.0f);
+  CHECK(width < 70.0f);
+}
