@@ -152,16 +152,37 @@ TEST_CASE("EMCY during a move: device fault with the EMCY code, then recovery", 
 TEST_CASE("heartbeat lost mid-grasp: comm lost within the consumer time", "[matrix]") {
   BusBench bench;
   REQUIRE(bench.bring_up());
-  bench.sim.faults().go_silent_when_moving = true;
+  bench.sim.faults().heartbeat_stops_when_moving = true;
   REQUIRE(bench.master->grasp(grasp_of(30.0f)));
   const std::uint64_t took = bench.run_until_idle();
-  // Silent 25 ms in (1 mm at 40 mm/s); an SDO may time out first (50 ms), else the heartbeat.
-  CHECK(took <= 25u + bench.master_config.drive_heartbeat_timeout_ms + 10u);
-  const GripperFault fault = bench.master->state().fault;
-  CHECK((fault == GripperFault::CommLost || fault == GripperFault::CommTimeout));
+  // The last heartbeat comes at most 25 ms in (1 mm at 40 mm/s), plus one period of 50 ms.
+  CHECK(took <= 25u + 50u + bench.master_config.drive_heartbeat_timeout_ms + 2u);
+  CHECK(took >= bench.master_config.drive_heartbeat_timeout_ms - 50u);  // last beat up to 50 ms before
+  CHECK(bench.master->state().fault == GripperFault::CommLost);
+  CHECK(contains(bench.master->error(), "no heartbeat for 150 ms; motion stopped"));
   CHECK(bench.master->state().grasp == GraspOutcome::Failed);
   CHECK_FALSE(bench.master->state().moving);
   CHECK_FALSE(bench.master->grasp(grasp_of(30.0f)));
+  // The master asked the drive to quick-stop, and it did.
+  bench.run_for(5);
+  CHECK(bench.sim.drive_state() == canopen::cia402::DriveState::QuickStopActive);
+  // Recovery is a new bring-up.
+  REQUIRE(bench.master->reference());
+  bench.run_until_idle();
+  CHECK(bench.master->state().referenced);
+}
+
+TEST_CASE("the drive dies mid-grasp: the pending SDO times out first", "[matrix]") {
+  BusBench bench;
+  REQUIRE(bench.bring_up());
+  bench.sim.faults().dies_when_moving = true;
+  REQUIRE(bench.master->grasp(grasp_of(30.0f)));
+  const std::uint64_t took = bench.run_until_idle();
+  // About 10 ms of set-up requests, 25 ms of travel, then one SDO deadline.
+  CHECK(took <= 10u + 25u + bench.master_config.sdo_timeout_ms + bench.master_config.poll_interval_ms + 2u);
+  CHECK(took >= bench.master_config.sdo_timeout_ms);
+  CHECK(bench.master->state().fault == GripperFault::CommTimeout);
+  CHECK(bench.master->state().grasp == GraspOutcome::Failed);
 }
 
 TEST_CASE("heartbeat lost while idle: comm lost, set-points refused", "[matrix]") {

@@ -23,6 +23,7 @@ void Cia402GripperSim::power_on(std::uint64_t now_us) { boot(now_us, true); }
 void Cia402GripperSim::boot(std::uint64_t now_us, bool reset_application) {
   last_step_us_ = now_us;
   heartbeat_ms_ = 0;
+  heartbeat_muted_ = false;
   consumer_ = 0;
   master_seen_ = false;
   if (reset_application) {
@@ -74,7 +75,7 @@ void Cia402GripperSim::step(std::uint64_t now_us) {
   move_jaws(now_us);
   watch_master(now_us);
   if (dead_) return;
-  if (heartbeat_ms_ != 0 && now_us >= next_heartbeat_us_) {
+  if (heartbeat_ms_ != 0 && !heartbeat_muted_ && now_us >= next_heartbeat_us_) {
     push(canopen::heartbeat_frame(config_.node, nmt_));
     next_heartbeat_us_ = now_us + heartbeat_ms_ * 1000ull;
   }
@@ -112,7 +113,8 @@ void Cia402GripperSim::move_jaws(std::uint64_t now_us) {
     velocity_ = 0;
   }
   if (std::abs(position_ - move_start_) >= static_cast<std::int32_t>(config_.counts_per_mm)) {
-    if (faults_.go_silent_when_moving) dead_ = true;
+    if (faults_.dies_when_moving) dead_ = true;
+    if (faults_.heartbeat_stops_when_moving) heartbeat_muted_ = true;
     if (faults_.emcy_during_move != 0) enter_fault(faults_.emcy_during_move);
   }
 }

@@ -26,7 +26,8 @@ struct SimConfig {
 // Misbehaviour on demand. Object indices of 0 mean "none".
 struct SimFaults {
   bool silent_sdo = false;             // answer no SDO request at all
-  bool go_silent_when_moving = false;  // once the jaws move: no heartbeat, no answers (a dead node)
+  bool dies_when_moving = false;       // 1 mm into a move: no heartbeat, no answers (a dead node)
+  bool heartbeat_stops_when_moving = false;  // 1 mm into a move: SDO still answered, no heartbeat
   std::uint16_t abort_index = 0;       // abort every access to this object ...
   std::uint32_t abort_code = 0x06020000;  // ... with this code
   std::uint16_t wrong_echo_index = 0;  // answers for this object echo index + 1
@@ -82,6 +83,7 @@ class Cia402GripperSim {
   std::uint32_t dropped_ = 0;
   std::uint32_t sdo_requests_ = 0;
   bool dead_ = false;
+  bool heartbeat_muted_ = false;
 
   canopen::NmtState nmt_ = canopen::NmtState::BootUp;
   canopen::cia402::DriveState drive_ = canopen::cia402::DriveState::SwitchOnDisabled;
