@@ -20,7 +20,7 @@ const char kUsage[] =
     "                             [--counts-per-mm C] [--boot-fault] [--duration-s S]\n"
     "  A CiA 402 gripper (0..70 mm stroke) on CAN interface IFACE as node N (default 12).\n"
     "  --part-width MM   a part of this width between the jaws stalls them (default: none)\n"
-    "  --boot-fault      boot in Fault (EMCY 0x7300); one fault reset clears it\n";
+    "  --boot-fault      boot in Fault (EMCY 0x7300); the first fault reset fails, the second clears it\n";
 
 bool parse_number(const char* text, double low, double high, double& out) {
   char* end = nullptr;
