@@ -6,6 +6,7 @@ if(TARGET quadgrasp_socketcan)
     test_sdo_client.cpp
     test_cia402.cpp
     test_fault_matrix.cpp
+    test_homing.cpp
     test_fd_transport.cpp
     test_end_to_end.cpp
   )

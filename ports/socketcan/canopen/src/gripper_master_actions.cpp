@@ -109,6 +109,31 @@ bool GripperMaster::issue(std::uint64_t now_us) {
     case Phase::ApplyControl: return write(object::Controlword, 0, pending_control_, 2, now_us);
     case Phase::FaultResetLow: return write(object::Controlword, 0, cw::DisableVoltage, 2, now_us);
     case Phase::FaultResetHigh: return write(object::Controlword, 0, cw::FaultReset, 2, now_us);
+    case Phase::HomingMode:
+      return write(object::ModesOfOperation, 0, static_cast<std::uint8_t>(cia402::kModeHoming), 1, now_us);
+    case Phase::HomingMethod:
+      return write(object::HomingMethod, 0, static_cast<std::uint8_t>(config_.homing_method), 1, now_us);
+    case Phase::HomingSpeed:
+      return write(object::HomingSpeeds, 1,
+                   static_cast<std::uint32_t>(std::lround(config_.homing_speed_mm_s * config_.counts_per_mm)), 4, now_us);
+    case Phase::HomingStart: return write(object::Controlword, 0, cw::EnableOperation | cw::NewSetPoint, 2, now_us);
+    case Phase::HomingWait:
+      if (now_us >= phase_deadline_us_) {
+        fail(GripperFault::MotionTimeout, 0, "node %u: homing did not finish within %u ms", config_.node,
+             config_.homing_timeout_ms);
+        state_.referenced = false;
+        write(object::Controlword, 0, cw::EnableOperation | cw::Halt, 2, now_us);  // best effort
+        sdo_.cancel();
+        return true;
+      }
+      if (now_us < next_poll_us_) return true;
+      phase_ = Phase::HomingStatus;
+      return false;
+    case Phase::HomingStatus: return read(object::Statusword, 0, now_us);
+    case Phase::HomingEnd: return write(object::Controlword, 0, cw::EnableOperation, 2, now_us);
+    case Phase::HomingBackToPP:
+      return write(object::ModesOfOperation, 0, static_cast<std::uint8_t>(cia402::kModeProfilePosition), 1, now_us);
+    case Phase::HomingVerifyMode: return read(object::ModesOfOperationDisplay, 0, now_us);
     case Phase::ReadPosition:
     case Phase::TrackPosition: return read(object::PositionActual, 0, now_us);
     case Phase::WriteCurrent: return write(object::MaxCurrent, 0, current_permille_, 2, now_us);
@@ -140,13 +165,28 @@ void GripperMaster::on_sdo_done(const SdoResult& r, std::uint64_t now_us) {
       }
       return;
     case Phase::VerifyMode:
+    case Phase::HomingVerifyMode:
       if (static_cast<std::int8_t>(r.value & 0xFF) != cia402::kModeProfilePosition) {
         fail(GripperFault::Protocol, r.value, "node %u shows mode of operation %d, not 1 (profile position)",
              config_.node, static_cast<std::int8_t>(r.value & 0xFF));
         return;
       }
-      phase_ = Phase::NmtStart;
+      phase_ = phase_ == Phase::VerifyMode ? Phase::NmtStart : Phase::ReadPosition;
       return;
+    case Phase::HomingMode: phase_ = Phase::HomingMethod; return;
+    case Phase::HomingMethod: phase_ = Phase::HomingSpeed; return;
+    case Phase::HomingSpeed: phase_ = Phase::HomingStart; return;
+    case Phase::HomingStart:
+      phase_deadline_us_ = now_us + config_.homing_timeout_ms * 1000ull;
+      next_poll_us_ = now_us + config_.poll_interval_ms * 1000ull;
+      phase_ = Phase::HomingWait;
+      return;
+    case Phase::HomingStatus:
+      statusword_ = static_cast<std::uint16_t>(r.value);
+      on_homing_status(now_us);
+      return;
+    case Phase::HomingEnd: phase_ = Phase::HomingBackToPP; return;
+    case Phase::HomingBackToPP: phase_ = Phase::HomingVerifyMode; return;
     case Phase::ReadStatus:
       statusword_ = static_cast<std::uint16_t>(r.value);
       on_enable_status();
@@ -186,6 +226,7 @@ void GripperMaster::on_sdo_done(const SdoResult& r, std::uint64_t now_us) {
     case Phase::WaitBootUp:
     case Phase::NmtStart:
     case Phase::PollWait:
+    case Phase::HomingWait:
       return;
   }
 }
@@ -215,11 +256,26 @@ void GripperMaster::on_enable_status() {
       ++fault_resets_;
       phase_ = Phase::FaultResetLow;
       return;
-    case Kind::Done: phase_ = Phase::ReadPosition; return;
+    case Kind::Done: phase_ = config_.homing_method != 0 ? Phase::HomingMode : Phase::ReadPosition; return;
     case Kind::Stuck:
       fail(GripperFault::Protocol, statusword_, "node %u statusword 0x%04X is no CiA 402 state", config_.node,
            statusword_);
       return;
+  }
+}
+
+void GripperMaster::on_homing_status(std::uint64_t now_us) {
+  if ((statusword_ & sw::Fault) || cia402::decode_state(statusword_) != cia402::DriveState::OperationEnabled) {
+    fail(GripperFault::DeviceFault, last_emcy_code_, "node %u left operation enabled while homing (statusword 0x%04X)",
+         config_.node, statusword_);
+  } else if (statusword_ & sw::HomingError) {
+    fail(GripperFault::DeviceFault, statusword_, "node %u reports a homing error (method %d)", config_.node,
+         config_.homing_method);
+  } else if ((statusword_ & sw::HomingAttained) && (statusword_ & sw::TargetReached)) {
+    phase_ = Phase::HomingEnd;
+  } else {
+    next_poll_us_ = now_us + config_.poll_interval_ms * 1000ull;
+    phase_ = Phase::HomingWait;
   }
 }
 

@@ -16,6 +16,7 @@ Cia402GripperSim::Cia402GripperSim(const SimConfig& config) : config_(config) {
   position_ = static_cast<std::int32_t>(std::lround(config.start_width_mm * config.counts_per_mm));
   position_exact_ = position_;
   target_ = position_;
+  target_physical_ = position_;
 }
 
 void Cia402GripperSim::power_on(std::uint64_t now_us) { boot(now_us, true); }
@@ -37,6 +38,10 @@ void Cia402GripperSim::boot(std::uint64_t now_us, bool reset_application) {
     error_register_ = 0;
     abort_option_ = 1;
     max_current_ = 1000;
+    homing_ = false;
+    homing_attained_ = false;
+    homing_error_ = false;
+    offset_ = config_.needs_homing ? -position_ : 0;
   }
   push(canopen::heartbeat_frame(config_.node, NmtState::BootUp));
   nmt_ = NmtState::PreOperational;
@@ -93,10 +98,11 @@ void Cia402GripperSim::move_jaws(std::uint64_t now_us) {
     }
     return;
   }
-  const double direction = target_ > position_exact_ ? 1.0 : -1.0;
-  double next = position_exact_ + direction * static_cast<double>(profile_velocity_) * dt;
-  const bool arrived = direction > 0 ? next >= target_ : next <= target_;
-  if (arrived) next = target_;
+  const double direction = target_physical_ > position_exact_ ? 1.0 : -1.0;
+  const std::uint32_t speed = homing_ ? homing_speed_ : profile_velocity_;
+  double next = position_exact_ + direction * static_cast<double>(speed) * dt;
+  const bool arrived = direction > 0 ? next >= target_physical_ : next <= target_physical_;
+  if (arrived) next = target_physical_;
   if (config_.part_width_mm >= 0 && direction < 0) {
     const double part = config_.part_width_mm * config_.counts_per_mm;
     if (position_exact_ >= part && next <= part) {
@@ -106,11 +112,16 @@ void Cia402GripperSim::move_jaws(std::uint64_t now_us) {
   }
   position_exact_ = next;
   position_ = static_cast<std::int32_t>(std::lround(next));
-  velocity_ = stalled_ ? 0 : static_cast<std::int32_t>(direction * profile_velocity_);
+  velocity_ = stalled_ ? 0 : static_cast<std::int32_t>(direction * speed);
   if (arrived && !stalled_) {
     moving_ = false;
     target_reached_ = true;
     velocity_ = 0;
+    if (homing_) {  // the open end stop is the reference: from now on counts are true widths
+      homing_ = false;
+      homing_attained_ = true;
+      offset_ = 0;
+    }
   }
   if (std::abs(position_ - move_start_) >= static_cast<std::int32_t>(config_.counts_per_mm)) {
     if (faults_.dies_when_moving) dead_ = true;
@@ -159,7 +170,12 @@ std::uint16_t Cia402GripperSim::statusword() const {
   word |= 1u << 9;  // remote: the controlword is obeyed
   if (target_reached_) word |= sw::TargetReached;
   if (stalled_) word |= sw::InternalLimit;
-  if (set_point_ack_) word |= sw::SetPointAcknowledge;
+  if (mode_ == canopen::cia402::kModeHoming) {
+    if (homing_attained_) word |= sw::HomingAttained;
+    if (homing_error_) word |= sw::HomingError;
+  } else if (set_point_ack_) {
+    word |= sw::SetPointAcknowledge;
+  }
   return word;
 }
 

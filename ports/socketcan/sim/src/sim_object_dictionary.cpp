@@ -27,7 +27,8 @@ constexpr ObjectInfo kObjects[] = {
     {0x1017, 0, 2, true},  {0x6007, 0, 2, true},  {0x603F, 0, 2, false}, {0x6040, 0, 2, true},
     {0x6041, 0, 2, false}, {0x6060, 0, 1, true},  {0x6061, 0, 1, false}, {0x6064, 0, 4, false},
     {0x606C, 0, 4, false}, {0x6073, 0, 2, true},  {0x6078, 0, 2, false}, {0x607A, 0, 4, true},
-    {0x6081, 0, 4, true},  {0x6083, 0, 4, true},  {0x6084, 0, 4, true},
+    {0x6081, 0, 4, true},  {0x6083, 0, 4, true},  {0x6084, 0, 4, true},  {0x6098, 0, 1, true},
+    {0x6099, 0, 1, false}, {0x6099, 1, 4, true},  {0x6099, 2, 4, true},
 };
 
 // Null with `abort` set when the object or sub-index does not exist.
@@ -100,7 +101,7 @@ std::uint32_t Cia402GripperSim::read_object(std::uint16_t index, std::uint8_t su
     case 0x6041: value = statusword(); break;
     case 0x6060:
     case 0x6061: value = static_cast<std::uint8_t>(mode_); break;
-    case 0x6064: value = u32(position_); break;
+    case 0x6064: value = u32(position_ + offset_); break;
     case 0x606C: value = u32(velocity_); break;
     case 0x6073: value = max_current_; break;
     case 0x6078: value = static_cast<std::uint16_t>(stalled_ ? max_current_ : moving_ ? max_current_ / 5 : 0); break;
@@ -108,6 +109,8 @@ std::uint32_t Cia402GripperSim::read_object(std::uint16_t index, std::uint8_t su
     case 0x6081: value = profile_velocity_; break;
     case 0x6083: value = profile_acceleration_; break;
     case 0x6084: value = profile_deceleration_; break;
+    case 0x6098: value = static_cast<std::uint8_t>(homing_method_); break;
+    case 0x6099: value = sub == 0 ? 2 : sub == 1 ? homing_speed_ : homing_zero_speed_; break;
     default: return static_cast<std::uint32_t>(SdoAbortCode::NoSuchObject);
   }
   return 0;
@@ -132,9 +135,18 @@ std::uint32_t Cia402GripperSim::write_object(std::uint16_t index, std::uint8_t s
       abort_option_ = static_cast<std::int16_t>(value);
       break;
     case 0x6040: on_controlword(static_cast<std::uint16_t>(value), now_us); break;
-    case 0x6060:
-      if (static_cast<std::int8_t>(value) != 1) return static_cast<std::uint32_t>(SdoAbortCode::InvalidValue);
-      mode_ = 1;
+    case 0x6060: {
+      const std::int8_t mode = static_cast<std::int8_t>(value);
+      if (mode != canopen::cia402::kModeProfilePosition && mode != canopen::cia402::kModeHoming)
+        return static_cast<std::uint32_t>(SdoAbortCode::InvalidValue);
+      if (moving_) return static_cast<std::uint32_t>(SdoAbortCode::DeviceState);
+      mode_ = mode;
+      break;
+    }
+    case 0x6098: homing_method_ = static_cast<std::int8_t>(value); break;
+    case 0x6099:
+      if (value == 0) return static_cast<std::uint32_t>(SdoAbortCode::ValueTooLow);
+      (sub == 1 ? homing_speed_ : homing_zero_speed_) = value;
       break;
     case 0x6073:
       if (value > 1000) return static_cast<std::uint32_t>(SdoAbortCode::ValueTooHigh);
@@ -214,15 +226,32 @@ void Cia402GripperSim::on_controlword(std::uint16_t word, std::uint64_t now_us) 
     moving_ = false;
     return;
   }
-  if (rose(cw::NewSetPoint) && mode_ == 1) {
-    const std::int32_t low = static_cast<std::int32_t>(std::lround(config_.min_width_mm * config_.counts_per_mm));
-    const std::int32_t high = static_cast<std::int32_t>(std::lround(config_.max_width_mm * config_.counts_per_mm));
-    if (target_ < low) target_ = low;  // the mechanical end stops
-    if (target_ > high) target_ = high;
+  const std::int32_t low = static_cast<std::int32_t>(std::lround(config_.min_width_mm * config_.counts_per_mm));
+  const std::int32_t high = static_cast<std::int32_t>(std::lround(config_.max_width_mm * config_.counts_per_mm));
+  if (rose(cw::NewSetPoint) && mode_ == canopen::cia402::kModeHoming) {
+    homing_attained_ = false;
+    homing_error_ = homing_method_ == 0;  // method 0: "no homing", nothing to run
+    homing_ = !homing_error_;
+    stalled_ = false;
+    target_physical_ = high;
+    moving_ = homing_ && position_ != high;
+    target_reached_ = !moving_;
+    if (homing_ && !moving_) {
+      homing_ = false;
+      homing_attained_ = true;
+      offset_ = 0;
+    }
+    move_start_ = position_;
+    last_step_us_ = now_us;
+  }
+  if (rose(cw::NewSetPoint) && mode_ == canopen::cia402::kModeProfilePosition) {
+    target_physical_ = target_ - offset_;
+    if (target_physical_ < low) target_physical_ = low;  // the mechanical end stops
+    if (target_physical_ > high) target_physical_ = high;
     set_point_ack_ = true;
-    stalled_ = stalled_ && target_ < position_;  // still pressing on the part
-    moving_ = target_ != position_ && !stalled_;
-    target_reached_ = target_ == position_;
+    stalled_ = stalled_ && target_physical_ < position_;  // still pressing on the part
+    moving_ = target_physical_ != position_ && !stalled_;
+    target_reached_ = target_physical_ == position_;
     move_start_ = position_;
     last_step_us_ = now_us;
   }

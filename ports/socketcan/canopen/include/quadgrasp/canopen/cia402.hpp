@@ -19,9 +19,12 @@ constexpr std::uint16_t TargetPosition = 0x607A;
 constexpr std::uint16_t ProfileVelocity = 0x6081;
 constexpr std::uint16_t ProfileAcceleration = 0x6083;
 constexpr std::uint16_t ProfileDeceleration = 0x6084;
+constexpr std::uint16_t HomingMethod = 0x6098;
+constexpr std::uint16_t HomingSpeeds = 0x6099;  // sub 1 search for switch, sub 2 search for zero
 }  // namespace object
 
 constexpr std::int8_t kModeProfilePosition = 1;
+constexpr std::int8_t kModeHoming = 6;
 
 namespace controlword {
 constexpr std::uint16_t DisableVoltage = 0x0000;
@@ -41,6 +44,8 @@ constexpr std::uint16_t TargetReached = 1u << 10;
 constexpr std::uint16_t InternalLimit = 1u << 11;
 constexpr std::uint16_t SetPointAcknowledge = 1u << 12;
 constexpr std::uint16_t FollowingError = 1u << 13;
+constexpr std::uint16_t HomingAttained = 1u << 12;  // in homing mode
+constexpr std::uint16_t HomingError = 1u << 13;     // in homing mode
 }  // namespace statusword
 
 enum class DriveState : std::uint8_t {

@@ -55,7 +55,9 @@ class GripperMaster final : public hal::Gripper {
   enum class Action : std::uint8_t { Idle, BringUp, Move, Grasp, Stop };
   enum class Phase : std::uint8_t {
     ResetCommunication, WaitBootUp, Configure, VerifyMode, NmtStart, ReadStatus, ApplyControl,
-    FaultResetLow, FaultResetHigh, ReadPosition,
+    FaultResetLow, FaultResetHigh,
+    HomingMode, HomingMethod, HomingSpeed, HomingStart, HomingWait, HomingStatus, HomingEnd, HomingBackToPP,
+    HomingVerifyMode, ReadPosition,
     WriteCurrent, WriteVelocity, WriteTarget, WriteSetPoint, ReadAck, ClearSetPoint,
     PollWait, TrackStatus, TrackPosition,
     WriteHalt,
@@ -86,6 +88,7 @@ class GripperMaster final : public hal::Gripper {
   void on_sdo_done(const SdoResult& result, std::uint64_t now_us);
   void on_status(std::uint64_t now_us);
   void on_enable_status();
+  void on_homing_status(std::uint64_t now_us);
   void on_track_position(const SdoResult& result, std::uint64_t now_us);
   void finish_grasp(hal::GraspOutcome outcome);
   bool write(std::uint16_t index, std::uint8_t sub, std::uint32_t value, std::uint8_t size,

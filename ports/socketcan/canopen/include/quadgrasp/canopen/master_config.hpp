@@ -24,6 +24,12 @@ struct MasterConfig {
   std::uint16_t drive_consumer_timeout_ms = 250;   // the drive stops after this silence of ours
   std::int16_t abort_connection_option = 3;   // 0x6007 (3 = quick stop); -1: leave it alone
 
+  // Homing (CiA 402 mode 6) at reference(): 0 = the drive keeps an absolute position, no
+  // homing; otherwise the drive's 0x6098 method (see its manual, e.g. 17/18 limit switches).
+  std::int8_t homing_method = 0;
+  float homing_speed_mm_s = 20.0f;
+  std::uint32_t homing_timeout_ms = 10000;
+
   // Request deadlines and retry bounds: nothing waits forever.
   std::uint32_t sdo_timeout_ms = 50;
   bool reset_communication = true;   // NMT reset communication first, then wait for boot-up

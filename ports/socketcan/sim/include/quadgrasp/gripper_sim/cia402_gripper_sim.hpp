@@ -21,6 +21,7 @@ struct SimConfig {
   float max_width_mm = 70.0f;
   float start_width_mm = 70.0f;
   float part_width_mm = -1.0f;  // < 0: nothing between the jaws
+  bool needs_homing = false;    // the encoder reads 0 at power-on until homed (mode 6) at the open end
 };
 
 // Misbehaviour on demand. Object indices of 0 mean "none".
@@ -108,6 +109,9 @@ class Cia402GripperSim {
   std::uint32_t profile_velocity_ = 10000;  // 0x6081
   std::uint32_t profile_acceleration_ = 100000;  // 0x6083
   std::uint32_t profile_deceleration_ = 100000;  // 0x6084
+  std::int8_t homing_method_ = 0;           // 0x6098
+  std::uint32_t homing_speed_ = 10000;      // 0x6099/1
+  std::uint32_t homing_zero_speed_ = 1000;  // 0x6099/2
 
   // Profile Position.
   bool moving_ = false;
@@ -116,6 +120,13 @@ class Cia402GripperSim {
   bool stalled_ = false;
   std::int32_t move_start_ = 0;
   double position_exact_ = 0;
+  std::int32_t target_physical_ = 0;  // target_ in jaw coordinates (target_ is in encoder counts)
+  std::int32_t offset_ = 0;           // encoder counts = jaw position + offset_
+
+  // Homing.
+  bool homing_ = false;
+  bool homing_attained_ = false;
+  bool homing_error_ = false;
 };
 
 }  // namespace quadgrasp::gripper_sim
