@@ -13,6 +13,7 @@
 #include <string>
 
 #include "candump_text.hpp"
+#include "quadgrasp/socketcan/can_gripper_session.hpp"
 #include "quadgrasp/socketcan/socketcan_transport.hpp"
 
 using namespace quadgrasp;
@@ -152,4 +153,16 @@ TEST_CASE("opening SocketCAN explains each failure in one line", "[transport]") 
     CHECK_FALSE(socketcan::open_socketcan("lo", 12, socketcan::CanRole::Master, transport, error, sizeof error));
     CHECK(std::string(error).find("not a CAN interface") != std::string::npos);
   }
+}
+
+TEST_CASE("a session that cannot open its interface says why in one line", "[transport]") {
+  socketcan::CanGripperSession session;
+  canopen::MasterConfig config;
+  CHECK_FALSE(session.open("qgnosuchcan0", config, 100));
+  const std::string text = session.error();
+  CHECK(text.find("cannot open CAN interface 'qgnosuchcan0': ") == 0);
+  CHECK(text.find('\n') == std::string::npos);
+  config.node = 0;
+  CHECK_FALSE(session.open("vcan0", config, 100));
+  CHECK(std::string(session.error()) == "CAN node id 0 is outside 1..127");
 }

@@ -105,7 +105,9 @@ int main(int argc, char** argv) {
   }
   if (is_grasp) {
     std::printf("%s width=%.2f mm\n", hal::outcome_name(state.grasp), state.width_mm);
-    return state.grasp == hal::GraspOutcome::Gripped ? 0 : 1;
+    if (state.grasp == hal::GraspOutcome::Gripped) return 0;
+    if (session.master().error()[0] != '\0') std::fprintf(stderr, "quadgrasp-can-gripper: %s\n", session.master().error());
+    return 1;
   }
   std::printf("ok width=%.2f mm\n", state.width_mm);
   return 0;
