@@ -157,8 +157,14 @@ hal::GripperState GripperMaster::step(std::uint64_t now_us) {
 
 std::uint32_t GripperMaster::wait_hint_us(std::uint64_t now_us) const {
   std::uint64_t next = now_us + 10000;
-  if (producing_heartbeat_ && next_heartbeat_us_ < next) next = next_heartbeat_us_;
-  if (next_poll_us_ > now_us && next_poll_us_ < next) next = next_poll_us_;
+  const auto sooner = [&next](std::uint64_t at) {
+    if (at < next) next = at;
+  };
+  if (producing_heartbeat_) sooner(next_heartbeat_us_);
+  if (next_poll_us_ > now_us) sooner(next_poll_us_);
+  if (sdo_.pending()) sooner(sdo_.deadline_us());
+  if (drive_heartbeat_.armed() && !drive_heartbeat_.lost()) sooner(drive_heartbeat_.deadline_us());
+  if (action_ != Action::Idle && phase_deadline_us_ > now_us) sooner(phase_deadline_us_);
   if (next <= now_us) return 0;
   return static_cast<std::uint32_t>(next - now_us);
 }

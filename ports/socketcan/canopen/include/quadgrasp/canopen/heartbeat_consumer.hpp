@@ -18,6 +18,8 @@ class HeartbeatConsumer {
   bool check(std::uint64_t now_us);
 
   bool armed() const { return armed_; }
+  // The moment the node is declared lost unless it reports before.
+  std::uint64_t deadline_us() const { return last_us_ + timeout_us_ + 1; }
   bool lost() const { return lost_; }
   bool seen() const { return seen_; }
   NmtState last_state() const { return last_state_; }

@@ -53,6 +53,8 @@ class SdoClient {
 
   bool pending() const { return phase_ == Phase::Waiting; }
   bool finished() const { return phase_ == Phase::Finished; }
+  // When the pending request times out (meaningful while pending()).
+  std::uint64_t deadline_us() const { return deadline_us_; }
   // The finished request's result; the client becomes idle.
   SdoResult take_result();
 
