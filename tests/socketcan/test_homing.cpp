@@ -1,4 +1,4 @@
-// reference() with CiA 402 homing (mode 6): a drive whose encoder reads 0 at power-on learns
+// Configuration choices: the limit object, bad settings; and reference() with CiA 402 homing (mode 6): a drive whose encoder reads 0 at power-on learns
 // its true position at the open end stop, and a homing that never ends is bounded.
 #include <catch2/catch.hpp>
 
@@ -69,4 +69,30 @@ TEST_CASE("homing that does not finish in time ends bring-up unreferenced", "[ho
   bench.run_for(500);
   CHECK(bench.sim.width_mm() == Approx(stopped_at));
   CHECK(stopped_at < 70.0f);
+}
+
+TEST_CASE("the grasp limit can go to 0x6072 max torque instead of 0x6073", "[config]") {
+  gripper_sim::SimConfig sim;
+  sim.part_width_mm = 20.0f;
+  canopen::MasterConfig config;
+  config.limit_object = 0x6072;
+  BusBench bench(sim, config);
+  REQUIRE(bench.bring_up());
+  REQUIRE(bench.master->grasp(test::grasp_of(20.0f)));
+  bench.run_until_idle();
+  CHECK(bench.master->state().grasp == hal::GraspOutcome::Gripped);
+  CHECK(saw(bench, "60C#2B726000F4010000"));
+  CHECK_FALSE(saw(bench, "60C#2B736000F4010000"));
+}
+
+TEST_CASE("a bad configuration is refused by reference() with the field named", "[config]") {
+  canopen::MasterConfig config;
+  config.drive_heartbeat_timeout_ms = config.drive_heartbeat_ms;
+  BusBench bench({}, config);
+  CHECK_FALSE(bench.master->reference());
+  CHECK(bench.master->state().fault == GripperFault::InvalidArgument);
+  CHECK(std::string(bench.master->error()) ==
+        "gripper configuration: drive heartbeat timeout must exceed its period (both > 0)");
+  bench.run_for(50);
+  CHECK(bench.seen_by_sim.empty());  // nothing was sent
 }

@@ -2,6 +2,11 @@
 // An electric parallel-jaw gripper. Calls start an action and return at once; step() advances
 // it with the time the caller passes in, and state() tells where it is. Nothing blocks, nothing
 // allocates, nothing throws: a caller that wants to wait loops on step() with its own clock.
+//
+// Faults: CommTimeout, CommLost, DeviceFault, BusOff and Protocol stop the action and clear
+// `referenced`; motion commands are then refused until reference() succeeds again (reference()
+// is also the recovery). NotReferenced, InvalidArgument, Busy and MotionTimeout only report on
+// the last command; the next accepted command clears them.
 #include <cstdint>
 
 namespace quadgrasp::hal {
@@ -34,7 +39,7 @@ struct GripperState {
   bool gripped = false;
   GraspOutcome grasp = GraspOutcome::None;
   GripperFault fault = GripperFault::None;
-  std::uint32_t fault_code = 0;  // device-specific (e.g. a CiA 402 EMCY error code)
+  std::uint32_t fault_code = 0;  // device-specific (a CiA 402 EMCY error code, an SDO abort code)
 };
 
 struct GraspRequest {

@@ -303,6 +303,9 @@ const char* config_problem(const MasterConfig& c) {
   if (!(c.max_width_mm > c.min_width_mm)) return "max_width_mm must exceed min_width_mm";
   if (!(c.max_speed_mm_s > 0) || !(c.acceleration_mm_s2 > 0)) return "speed and acceleration must be positive";
   if (!(c.move_current_limit > 0 && c.move_current_limit <= 1)) return "move_current_limit must be in (0, 1]";
+  if (c.limit_object != 0x6072 && c.limit_object != 0x6073) return "limit_object must be 0x6072 or 0x6073";
+  if (c.homing_method != 0 && (!(c.homing_speed_mm_s > 0) || c.homing_timeout_ms == 0))
+    return "homing needs a positive speed and timeout";
   if (c.drive_heartbeat_ms == 0 || c.drive_heartbeat_timeout_ms <= c.drive_heartbeat_ms)
     return "drive heartbeat timeout must exceed its period (both > 0)";
   if (c.master_heartbeat_ms == 0 || c.drive_consumer_timeout_ms <= c.master_heartbeat_ms)

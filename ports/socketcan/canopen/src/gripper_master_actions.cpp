@@ -30,7 +30,7 @@ void GripperMaster::build_configuration() {
   configuration_[n++] = {object::ProfileVelocity, 0, speed, 4, false};
   configuration_[n++] = {object::ProfileAcceleration, 0, accel, 4, false};
   configuration_[n++] = {object::ProfileDeceleration, 0, accel, 4, false};
-  configuration_[n++] = {object::MaxCurrent, 0,
+  configuration_[n++] = {config_.limit_object, 0,
                          static_cast<std::uint32_t>(std::lround(config_.move_current_limit * 1000.0f)), 2, false};
   configuration_count_ = n;
   configuration_next_ = 0;
@@ -136,7 +136,7 @@ bool GripperMaster::issue(std::uint64_t now_us) {
     case Phase::HomingVerifyMode: return read(object::ModesOfOperationDisplay, 0, now_us);
     case Phase::ReadPosition:
     case Phase::TrackPosition: return read(object::PositionActual, 0, now_us);
-    case Phase::WriteCurrent: return write(object::MaxCurrent, 0, current_permille_, 2, now_us);
+    case Phase::WriteCurrent: return write(config_.limit_object, 0, current_permille_, 2, now_us);
     case Phase::WriteVelocity: return write(object::ProfileVelocity, 0, velocity_counts_s_, 4, now_us);
     case Phase::WriteTarget:
       return write(object::TargetPosition, 0, static_cast<std::uint32_t>(target_counts_), 4, now_us);

@@ -26,7 +26,7 @@ constexpr ObjectInfo kObjects[] = {
     {0x1000, 0, 4, false}, {0x1001, 0, 1, false}, {0x1016, 0, 1, false}, {0x1016, 1, 4, true},
     {0x1017, 0, 2, true},  {0x6007, 0, 2, true},  {0x603F, 0, 2, false}, {0x6040, 0, 2, true},
     {0x6041, 0, 2, false}, {0x6060, 0, 1, true},  {0x6061, 0, 1, false}, {0x6064, 0, 4, false},
-    {0x606C, 0, 4, false}, {0x6073, 0, 2, true},  {0x6078, 0, 2, false}, {0x607A, 0, 4, true},
+    {0x606C, 0, 4, false}, {0x6072, 0, 2, true},  {0x6073, 0, 2, true},  {0x6078, 0, 2, false}, {0x607A, 0, 4, true},
     {0x6081, 0, 4, true},  {0x6083, 0, 4, true},  {0x6084, 0, 4, true},  {0x6098, 0, 1, true},
     {0x6099, 0, 1, false}, {0x6099, 1, 4, true},  {0x6099, 2, 4, true},
 };
@@ -103,6 +103,7 @@ std::uint32_t Cia402GripperSim::read_object(std::uint16_t index, std::uint8_t su
     case 0x6061: value = static_cast<std::uint8_t>(mode_); break;
     case 0x6064: value = u32(position_ + offset_); break;
     case 0x606C: value = u32(velocity_); break;
+    case 0x6072:
     case 0x6073: value = max_current_; break;
     case 0x6078: value = static_cast<std::uint16_t>(stalled_ ? max_current_ : moving_ ? max_current_ / 5 : 0); break;
     case 0x607A: value = u32(target_); break;
@@ -148,6 +149,7 @@ std::uint32_t Cia402GripperSim::write_object(std::uint16_t index, std::uint8_t s
       if (value == 0) return static_cast<std::uint32_t>(SdoAbortCode::ValueTooLow);
       (sub == 1 ? homing_speed_ : homing_zero_speed_) = value;
       break;
+    case 0x6072:
     case 0x6073:
       if (value > 1000) return static_cast<std::uint32_t>(SdoAbortCode::ValueTooHigh);
       max_current_ = static_cast<std::uint16_t>(value);

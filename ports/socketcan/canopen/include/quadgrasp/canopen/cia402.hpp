@@ -14,6 +14,7 @@ constexpr std::uint16_t ModesOfOperation = 0x6060;
 constexpr std::uint16_t ModesOfOperationDisplay = 0x6061;
 constexpr std::uint16_t PositionActual = 0x6064;
 constexpr std::uint16_t VelocityActual = 0x606C;
+constexpr std::uint16_t MaxTorque = 0x6072;
 constexpr std::uint16_t MaxCurrent = 0x6073;
 constexpr std::uint16_t TargetPosition = 0x607A;
 constexpr std::uint16_t ProfileVelocity = 0x6081;

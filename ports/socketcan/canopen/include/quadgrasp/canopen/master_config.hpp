@@ -15,7 +15,8 @@ struct MasterConfig {
   float max_width_mm = 70.0f;      // fully open
   float max_speed_mm_s = 80.0f;
   float acceleration_mm_s2 = 300.0f;
-  float move_current_limit = 1.0f; // share of the rated current (0x6073) for plain moves
+  float move_current_limit = 1.0f; // share of the rated current (per mille in the drive) for moves
+  std::uint16_t limit_object = 0x6073;  // 0x6073 max current, or 0x6072 max torque
 
   // Heartbeats (CiA 301 0x1017 / 0x1016) and the drive's reaction to losing us (0x6007).
   std::uint16_t drive_heartbeat_ms = 50;      // the drive produces every ...
