@@ -37,11 +37,12 @@ TEST_CASE("bring-up puts the documented frames on the bus, in order", "[matrix]"
       "60C#2B17100032000000",  // drive heartbeat every 50 ms
       "60C#23161001FA007F00",  // drive watches node 0x7F, 250 ms
       "60C#2B07600003000000",  // on loss of us: quick stop
-      "60C#2F60600001000000",  // profile position
       "60C#2381600080380100",  // profile velocity 80 mm/s = 80000 counts/s
       "60C#23836000E0930400",  // acceleration 300 mm/s^2
       "60C#23846000E0930400",  // deceleration
       "60C#2B736000E8030000",  // current limit 1000 per mille
+      "60C#4061600000000000",  // which mode? (0 after power-on)
+      "60C#2F60600001000000",  // profile position
       "60C#4061600000000000",  // check the mode took
       "000#010C",              // NMT start
       "60C#4041600000000000", "60C#2B40600006000000",  // shutdown
@@ -52,6 +53,28 @@ TEST_CASE("bring-up puts the documented frames on the bus, in order", "[matrix]"
   CHECK(requests == expected);
   // And our own heartbeat, once the drive watches it.
   CHECK(std::count(bench.seen_by_sim.begin(), bench.seen_by_sim.end(), "77F#05") >= 1);
+}
+
+TEST_CASE("a second session takes over a drive that still holds a part", "[matrix]") {
+  gripper_sim::SimConfig sim;
+  sim.part_width_mm = 30.0f;
+  BusBench bench(sim);
+  REQUIRE(bench.bring_up());
+  REQUIRE(bench.master->grasp(grasp_of(30.0f)));
+  bench.run_until_idle();
+  REQUIRE(bench.master->state().gripped);
+  // The first program exits; a new one starts before the drive's consumer time runs out.
+  bench.master.emplace(bench.master_end, bench.master_config);
+  bench.seen_by_sim.clear();
+  REQUIRE(bench.master->reference());
+  bench.run_until_idle();
+  INFO(bench.master->error());
+  REQUIRE(bench.master->state().referenced);
+  CHECK(bench.master->state().width_mm == Approx(30.0f).margin(0.01));
+  CHECK(std::count(bench.seen_by_sim.begin(), bench.seen_by_sim.end(), "60C#2F60600001000000") == 0);
+  REQUIRE(bench.master->move(60.0f, 40.0f));
+  bench.run_until_idle();
+  CHECK(bench.sim.width_mm() == Approx(60.0f).margin(0.01));
 }
 
 TEST_CASE("no answer at all: no boot-up within the boot timeout", "[matrix]") {

@@ -26,7 +26,6 @@ void GripperMaster::build_configuration() {
     configuration_[n++] = {object::AbortConnectionOption, 0,
                            static_cast<std::uint16_t>(config_.abort_connection_option), 2, true};
   }
-  configuration_[n++] = {object::ModesOfOperation, 0, static_cast<std::uint8_t>(cia402::kModeProfilePosition), 1, false};
   configuration_[n++] = {object::ProfileVelocity, 0, speed, 4, false};
   configuration_[n++] = {object::ProfileAcceleration, 0, accel, 4, false};
   configuration_[n++] = {object::ProfileDeceleration, 0, accel, 4, false};
@@ -97,7 +96,10 @@ bool GripperMaster::issue(std::uint64_t now_us) {
       const ConfigWrite& w = configuration_[configuration_next_];
       return write(w.index, w.sub, w.value, w.size, now_us);
     }
+    case Phase::ReadMode:
     case Phase::VerifyMode: return read(object::ModesOfOperationDisplay, 0, now_us);
+    case Phase::WriteMode:
+      return write(object::ModesOfOperation, 0, static_cast<std::uint8_t>(cia402::kModeProfilePosition), 1, now_us);
     case Phase::NmtStart:
       send(nmt_command_frame(NmtCommand::Start, config_.node));
       operational_ = true;
@@ -158,12 +160,19 @@ void GripperMaster::on_sdo_done(const SdoResult& r, std::uint64_t now_us) {
       if (configuration_[configuration_next_].index == 0x1017) {
         drive_heartbeat_.arm(now_us, config_.drive_heartbeat_timeout_ms * 1000u);
       }
-      if (++configuration_next_ == configuration_count_) phase_ = Phase::VerifyMode;
+      if (++configuration_next_ == configuration_count_) phase_ = Phase::ReadMode;
       if (configuration_[configuration_next_ - 1].index == 0x1016) {
         producing_heartbeat_ = true;  // the drive now watches us: keep it fed from here on
         next_heartbeat_us_ = now_us;
       }
       return;
+    case Phase::ReadMode:
+      // A drive left enabled by a previous session (perhaps holding a part) keeps its mode:
+      // some drives refuse a mode write while in motion.
+      phase_ = static_cast<std::int8_t>(r.value & 0xFF) == cia402::kModeProfilePosition ? Phase::NmtStart
+                                                                                          : Phase::WriteMode;
+      return;
+    case Phase::WriteMode: phase_ = Phase::VerifyMode; return;
     case Phase::VerifyMode:
     case Phase::HomingVerifyMode:
       if (static_cast<std::int8_t>(r.value & 0xFF) != cia402::kModeProfilePosition) {

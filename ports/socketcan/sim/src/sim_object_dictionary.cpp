@@ -140,7 +140,7 @@ std::uint32_t Cia402GripperSim::write_object(std::uint16_t index, std::uint8_t s
       const std::int8_t mode = static_cast<std::int8_t>(value);
       if (mode != canopen::cia402::kModeProfilePosition && mode != canopen::cia402::kModeHoming)
         return static_cast<std::uint32_t>(SdoAbortCode::InvalidValue);
-      if (moving_) return static_cast<std::uint32_t>(SdoAbortCode::DeviceState);
+      if (moving_ && mode != mode_) return static_cast<std::uint32_t>(SdoAbortCode::DeviceState);
       mode_ = mode;
       break;
     }

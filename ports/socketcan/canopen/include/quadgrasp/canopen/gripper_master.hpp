@@ -54,7 +54,7 @@ class GripperMaster final : public hal::Gripper {
  private:
   enum class Action : std::uint8_t { Idle, BringUp, Move, Grasp, Stop };
   enum class Phase : std::uint8_t {
-    ResetCommunication, WaitBootUp, Configure, VerifyMode, NmtStart, ReadStatus, ApplyControl,
+    ResetCommunication, WaitBootUp, Configure, ReadMode, WriteMode, VerifyMode, NmtStart, ReadStatus, ApplyControl,
     FaultResetLow, FaultResetHigh,
     HomingMode, HomingMethod, HomingSpeed, HomingStart, HomingWait, HomingStatus, HomingEnd, HomingBackToPP,
     HomingVerifyMode, ReadPosition,
