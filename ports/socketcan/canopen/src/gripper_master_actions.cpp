@@ -51,6 +51,18 @@ bool GripperMaster::read(std::uint16_t index, std::uint8_t sub, std::uint64_t no
 }
 
 void GripperMaster::drive_action(std::uint64_t now_us) {
+  // The time limit holds even while a request is in flight: a slow answer must not stretch it.
+  if ((action_ == Action::Move || action_ == Action::Grasp) && now_us >= phase_deadline_us_) {
+    if (action_ == Action::Grasp) {
+      fail(GripperFault::MotionTimeout, 0, "grasp did not settle within %u ms (jaws at %.2f mm)",
+           grasp_.timeout_ms, state_.width_mm);
+    } else {
+      fail(GripperFault::MotionTimeout, 0, "move did not reach its target in time (jaws at %.2f mm)", state_.width_mm);
+    }
+    write(object::Controlword, 0, cw::EnableOperation | cw::Halt, 2, now_us);
+    sdo_.cancel();
+    return;
+  }
   if (sdo_.pending()) return;
   if (sdo_.finished()) {
     const SdoResult result = sdo_.take_result();
@@ -62,17 +74,6 @@ void GripperMaster::drive_action(std::uint64_t now_us) {
       return;
     }
     on_sdo_done(result, now_us);
-  }
-  if ((action_ == Action::Move || action_ == Action::Grasp) && now_us >= phase_deadline_us_) {
-    if (action_ == Action::Grasp) {
-      fail(GripperFault::MotionTimeout, 0, "grasp did not settle within %u ms (jaws at %.2f mm)",
-           grasp_.timeout_ms, state_.width_mm);
-    } else {
-      fail(GripperFault::MotionTimeout, 0, "move did not reach its target in time (jaws at %.2f mm)", state_.width_mm);
-    }
-    write(object::Controlword, 0, cw::EnableOperation | cw::Halt, 2, now_us);
-    sdo_.cancel();
-    return;
   }
   for (int i = 0; i < 4 && action_ != Action::Idle && !sdo_.pending(); ++i) {
     if (issue(now_us)) break;
