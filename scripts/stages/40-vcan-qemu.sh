@@ -23,6 +23,8 @@ write_checks() {
 # usage: checks.sh BINDIR IFACE LOGDIR
 BIN=$1; IF=$2; LOG=$3
 pass=0; failed=0
+# One emulated CPU runs three programs: allow for scheduling stalls a real controller would not have.
+SLACK="--sdo-timeout-ms 500 --heartbeat-timeout-ms 1000 --drive-consumer-timeout-ms 1500"
 ok() { pass=$((pass + 1)); echo "vcan check ok: $*"; }
 bad() { failed=$((failed + 1)); echo "vcan check FAILED: $*"; }
 
@@ -37,34 +39,40 @@ start_sim() { "$BIN/quadgrasp-gripper-sim" --iface "$IF" --node 12 "$@" 2>>"$LOG
 stop_sim() { kill "$sim" 2>/dev/null; wait "$sim" 2>/dev/null; }
 
 start_sim --part-width 30.4
-out=$("$BIN/quadgrasp-can-gripper" --iface "$IF" --node 12 grasp 30 --force 0.5 2>&1); rc=$?
+out=$("$BIN/quadgrasp-can-gripper" $SLACK --iface "$IF" --node 12 grasp 30 --force 0.5 2>&1); rc=$?
 echo "$out"
 [ $rc -eq 0 ] && echo "$out" | grep -q "^gripped width=30.40 mm" && ok "part present: gripped" || bad "part present: rc=$rc"
-out=$("$BIN/quadgrasp-can-gripper" --iface "$IF" --node 12 move 60 --speed 60 2>&1); rc=$?
+out=$("$BIN/quadgrasp-can-gripper" $SLACK --iface "$IF" --node 12 move 60 --speed 60 2>&1); rc=$?
 echo "$out"
 [ $rc -eq 0 ] && echo "$out" | grep -q "^ok width=60.00 mm" && ok "release to 60 mm" || bad "release: rc=$rc"
 stop_sim
 
 start_sim --part-width none --boot-fault
-out=$("$BIN/quadgrasp-can-gripper" --iface "$IF" --node 12 grasp 30 2>&1); rc=$?
+out=$("$BIN/quadgrasp-can-gripper" $SLACK --iface "$IF" --node 12 grasp 30 2>&1); rc=$?
 echo "$out"
 [ $rc -eq 1 ] && echo "$out" | grep -q "^no_part width=0.00 mm" && ok "boot fault reset, part missing: no_part" || bad "no part: rc=$rc"
 stop_sim
 
-out=$("$BIN/quadgrasp-can-gripper" --iface "$IF" --node 13 status 2>&1); rc=$?
+start_sim --needs-homing --start-width 40
+out=$("$BIN/quadgrasp-can-gripper" $SLACK --iface "$IF" --node 12 --homing-method 17 status 2>&1); rc=$?
+echo "$out"
+[ $rc -eq 0 ] && echo "$out" | grep -q "^ok width=70.00 mm" && ok "homed at the open end" || bad "homing: rc=$rc"
+stop_sim
+
+out=$("$BIN/quadgrasp-can-gripper" $SLACK --iface "$IF" --node 13 status 2>&1); rc=$?
 echo "$out"
 [ $rc -eq 3 ] && echo "$out" | grep -q "comm_timeout" && ok "absent node 13: comm_timeout" || bad "absent node: rc=$rc"
 
-out=$("$BIN/quadgrasp-can-gripper" --iface qgnosuch0 --node 12 status 2>&1); rc=$?
+out=$("$BIN/quadgrasp-can-gripper" $SLACK --iface qgnosuch0 --node 12 status 2>&1); rc=$?
 echo "$out"
 [ $rc -eq 3 ] && echo "$out" | grep -q "no such network interface" && ok "missing interface explained" || bad "missing interface: rc=$rc"
 
 sleep 0.2
 kill "$dump" 2>/dev/null; wait "$dump" 2>/dev/null
 # The witness: frames as the kernel's CAN layer carried them.
-for frame in 000#820C 70C#00 60C#2B17100032000000 58C#6017100000000000 60C#23161001FA007F00 \
+for frame in 000#820C 70C#00 60C#2B17100032000000 58C#6017100000000000 60C#23161001DC057F00 \
              000#010C 70C#05 77F#05 60C#2B4060000F000000 60C#2B4060003F000000 58C#4B41600037060000 \
-             08C#0073010000000000 60C#2B40600080000000 08C#0000000000000000 000#820D; do
+             08C#0073010000000000 60C#2B40600080000000 08C#0000000000000000 000#820D 60C#2F60600006000000; do
   grep -q " $IF $frame\$" "$LOG/candump.log" && ok "candump saw $frame" || bad "candump never saw $frame"
 done
 echo "candump: $(wc -l < "$LOG/candump.log") frames"

@@ -137,6 +137,11 @@ TEST_CASE("fault bit at bring-up: reset once, then enabled", "[matrix]") {
   REQUIRE(bench.bring_up());
   CHECK(bench.sim.drive_state() == canopen::cia402::DriveState::OperationEnabled);
   CHECK(std::count(bench.seen_by_sim.begin(), bench.seen_by_sim.end(), "60C#2B40600080000000") == 2);
+  // Nothing of the fault lingers: a long grasp runs with heartbeats flowing.
+  REQUIRE(bench.master->grasp(grasp_of(30.0f)));
+  bench.run_until_idle();
+  CHECK(bench.master->state().grasp == GraspOutcome::NoPart);
+  CHECK(bench.master->state().fault == GripperFault::None);
 }
 
 TEST_CASE("fault bit that never clears: bounded tries, then device fault", "[matrix]") {

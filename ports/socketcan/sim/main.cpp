@@ -17,9 +17,10 @@ void on_signal(int) { g_stop = 1; }
 
 const char kUsage[] =
     "usage: quadgrasp-gripper-sim --iface IFACE [--node N] [--part-width MM|none] [--start-width MM]\n"
-    "                             [--counts-per-mm C] [--boot-fault] [--duration-s S]\n"
+    "                             [--counts-per-mm C] [--boot-fault] [--needs-homing] [--duration-s S]\n"
     "  A CiA 402 gripper (0..70 mm stroke) on CAN interface IFACE as node N (default 12).\n"
     "  --part-width MM   a part of this width between the jaws stalls them (default: none)\n"
+    "  --needs-homing    the encoder reads 0 until homed (mode 6, any method but 0) at the open end\n"
     "  --boot-fault      boot in Fault (EMCY 0x7300); the first fault reset fails, the second clears it\n";
 
 bool parse_number(const char* text, double low, double high, double& out) {
@@ -49,6 +50,10 @@ int main(int argc, char** argv) {
     }
     if (!std::strcmp(arg, "--boot-fault")) {
       boot_fault = true;
+      continue;
+    }
+    if (!std::strcmp(arg, "--needs-homing")) {
+      config.needs_homing = true;
       continue;
     }
     if (i + 1 >= argc) return usage_error(arg, "needs a value (or is unknown)");

@@ -11,7 +11,9 @@
 namespace {
 
 const char kUsage[] =
-    "usage: quadgrasp-can-gripper --iface IFACE [--node N] [--counts-per-mm C] COMMAND\n"
+    "usage: quadgrasp-can-gripper --iface IFACE [--node N] [--counts-per-mm C] [--max-width MM]\n"
+    "                             [--homing-method M] [--sdo-timeout-ms T] [--heartbeat-timeout-ms T]\n"
+    "                             [--drive-consumer-timeout-ms T] COMMAND\n"
     "  status                                   bring up and print the jaw width\n"
     "  move WIDTH_MM [--speed MM_S]             open or close to a width\n"
     "  grasp WIDTH_MM [--speed MM_S] [--force F] [--eps-inner MM] [--eps-outer MM] [--timeout-ms T]\n"
@@ -60,6 +62,20 @@ int main(int argc, char** argv) {
       if (value < 1 || value > 127 || value != static_cast<int>(value)) return usage_error(arg, "must be 1..127");
       config.node = static_cast<std::uint8_t>(value);
     } else if (!std::strcmp(arg, "--counts-per-mm")) config.counts_per_mm = static_cast<float>(value);
+    else if (!std::strcmp(arg, "--max-width")) config.max_width_mm = static_cast<float>(value);
+    else if (!std::strcmp(arg, "--sdo-timeout-ms") || !std::strcmp(arg, "--heartbeat-timeout-ms") ||
+             !std::strcmp(arg, "--drive-consumer-timeout-ms")) {
+      // Loaded or emulated hosts need more slack than the defaults (50, 150, 250 ms).
+      if (value < 1 || value > 60000 || value != static_cast<int>(value)) return usage_error(arg, "must be 1..60000");
+      const auto ms = static_cast<std::uint16_t>(value);
+      if (arg[2] == 's') config.sdo_timeout_ms = ms;
+      else if (arg[2] == 'h') config.drive_heartbeat_timeout_ms = ms;
+      else config.drive_consumer_timeout_ms = ms;
+    }
+    else if (!std::strcmp(arg, "--homing-method")) {
+      if (value < -128 || value > 127 || value != static_cast<int>(value)) return usage_error(arg, "must be -128..127");
+      config.homing_method = static_cast<std::int8_t>(value);
+    }
     else if (!std::strcmp(arg, "--speed")) speed = value;
     else if (!std::strcmp(arg, "--force")) force = value;
     else if (!std::strcmp(arg, "--eps-inner")) eps_inner = value;
@@ -76,8 +92,10 @@ int main(int argc, char** argv) {
   if (!is_status && width < 0) return usage_error(command, "needs WIDTH_MM");
   if (timeout_ms < 1 || timeout_ms > 600000) return usage_error("--timeout-ms", "must be 1..600000");
 
+  if (const char* problem = canopen::config_problem(config)) return usage_error("configuration:", problem);
   socketcan::CanGripperSession session;
-  if (!session.open(iface, config, 5000)) {
+  const std::uint32_t bring_up_ms = 5000 + (config.homing_method != 0 ? config.homing_timeout_ms : 0);
+  if (!session.open(iface, config, bring_up_ms)) {
     std::fprintf(stderr, "quadgrasp-can-gripper: %s\n", session.error());
     return 3;
   }
