@@ -286,6 +286,25 @@ TEST_CASE("a grasp never lasts longer than its timeout", "[matrix]") {
   CHECK(bench.master->state().width_mm == Approx(50.0f).margin(0.01));
 }
 
+TEST_CASE("a grasp's time limit runs from its first step, not from the last one before it", "[matrix]") {
+  gripper_sim::SimConfig sim;
+  sim.part_width_mm = 65.0f;  // 5 mm at 40 mm/s plus the settle time: about 190 ms
+  BusBench bench(sim);
+  REQUIRE(bench.bring_up());
+  // The application plans for 200 ms without stepping the master; the drive runs on.
+  for (int i = 0; i < 200; ++i) {
+    bench.now_us += 1000;
+    hal::CanFrame f;
+    while (bench.sim_end.receive(f, 0) == hal::TransportStatus::Ok) bench.sim.on_frame(f, bench.now_us);
+    bench.sim.step(bench.now_us);
+    while (bench.sim.pop(f)) bench.sim_end.send(f, 0);
+  }
+  REQUIRE(bench.master->grasp(grasp_of(65.0f, 300)));
+  bench.run_until_idle();
+  CHECK(bench.master->state().fault == GripperFault::None);
+  CHECK(bench.master->state().grasp == GraspOutcome::Gripped);
+}
+
 TEST_CASE("bus-off error frame: bus off fault during a move", "[matrix]") {
   BusBench bench;
   REQUIRE(bench.bring_up());

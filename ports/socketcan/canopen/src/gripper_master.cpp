@@ -79,8 +79,7 @@ bool GripperMaster::move(float width_mm, float speed_mm_s) {
   velocity_counts_s_ = static_cast<std::uint32_t>(std::lround(speed_mm_s * config_.counts_per_mm));
   current_permille_ = static_cast<std::uint16_t>(std::lround(config_.move_current_limit * 1000.0f));
   const float seconds = std::fabs(width_mm - state_.width_mm) / speed_mm_s;
-  phase_deadline_us_ = now_us_ + static_cast<std::uint64_t>(seconds * 1e6f) +
-                       config_.motion_margin_ms * 1000ull;
+  motion_limit_us_ = static_cast<std::uint64_t>(seconds * 1e6f) + config_.motion_margin_ms * 1000ull;
   begin(Action::Move, Phase::WriteCurrent);
   return true;
 }
@@ -108,7 +107,7 @@ bool GripperMaster::grasp(const hal::GraspRequest& request) {
   target_counts_ = counts(config_.min_width_mm);  // beyond the part: the current limit stops us
   velocity_counts_s_ = static_cast<std::uint32_t>(std::lround(request.speed_mm_s * config_.counts_per_mm));
   current_permille_ = static_cast<std::uint16_t>(std::lround(request.force_limit * 1000.0f));
-  phase_deadline_us_ = now_us_ + request.timeout_ms * 1000ull;
+  motion_limit_us_ = request.timeout_ms * 1000ull;
   begin(Action::Grasp, Phase::WriteCurrent);
   return true;
 }
@@ -126,6 +125,7 @@ void GripperMaster::begin(Action action, Phase first) {
   phase_ = first;
   next_poll_us_ = 0;
   target_reached_ = false;
+  motion_clock_started_ = false;  // the time limit runs from the next step, not from a stale time
   state_.moving = action == Action::Move || action == Action::Grasp;
 }
 

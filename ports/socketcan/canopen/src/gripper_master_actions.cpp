@@ -51,8 +51,13 @@ bool GripperMaster::read(std::uint16_t index, std::uint8_t sub, std::uint64_t no
 }
 
 void GripperMaster::drive_action(std::uint64_t now_us) {
+  const bool in_motion = action_ == Action::Move || action_ == Action::Grasp;
+  if (in_motion && !motion_clock_started_) {
+    phase_deadline_us_ = now_us + motion_limit_us_;
+    motion_clock_started_ = true;
+  }
   // The time limit holds even while a request is in flight: a slow answer must not stretch it.
-  if ((action_ == Action::Move || action_ == Action::Grasp) && now_us >= phase_deadline_us_) {
+  if (in_motion && now_us >= phase_deadline_us_) {
     if (action_ == Action::Grasp) {
       fail(GripperFault::MotionTimeout, 0, "grasp did not settle within %u ms (jaws at %.2f mm)",
            grasp_.timeout_ms, state_.width_mm);

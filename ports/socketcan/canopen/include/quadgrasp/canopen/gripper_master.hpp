@@ -134,7 +134,8 @@ class GripperMaster final : public hal::Gripper {
   hal::GraspRequest grasp_{};
   std::int32_t still_anchor_counts_ = 0;
   std::uint64_t still_since_us_ = 0;
-  bool stop_requested_ = false;
+  std::uint64_t motion_limit_us_ = 0;  // how long the move or grasp may take
+  bool motion_clock_started_ = false;
 };
 
 }  // namespace quadgrasp::canopen
