@@ -7,6 +7,7 @@ if(TARGET quadgrasp_socketcan)
     test_cia402.cpp
     test_fault_matrix.cpp
     test_homing.cpp
+    test_motion.cpp
     test_fd_transport.cpp
     test_end_to_end.cpp
   )
