@@ -8,6 +8,7 @@ if(TARGET quadgrasp_socketcan)
     test_fault_matrix.cpp
     test_homing.cpp
     test_motion.cpp
+    test_random_frames.cpp
     test_fd_transport.cpp
     test_end_to_end.cpp
   )
