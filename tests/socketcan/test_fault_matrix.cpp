@@ -211,7 +211,7 @@ TEST_CASE("bus-off error frame: bus off fault during a move", "[matrix]") {
   bench.run_for(100);
   struct can_frame error{};
   error.can_id = CAN_ERR_FLAG | CAN_ERR_BUSOFF;
-  error.len = CAN_ERR_DLC;
+  error.can_dlc = CAN_ERR_DLC;
   bench.inject(error);
   bench.run_for(2);
   CHECK(bench.master->state().fault == GripperFault::BusOff);
@@ -224,12 +224,12 @@ TEST_CASE("error-passive and no-ACK frames are counted, not fatal", "[matrix]") 
   REQUIRE(bench.bring_up());
   struct can_frame passive{};
   passive.can_id = CAN_ERR_FLAG | CAN_ERR_CRTL;
-  passive.len = CAN_ERR_DLC;
+  passive.can_dlc = CAN_ERR_DLC;
   passive.data[1] = CAN_ERR_CRTL_TX_PASSIVE;
   bench.inject(passive);
   struct can_frame no_ack{};
   no_ack.can_id = CAN_ERR_FLAG | CAN_ERR_ACK;
-  no_ack.len = CAN_ERR_DLC;
+  no_ack.can_dlc = CAN_ERR_DLC;
   bench.inject(no_ack);
   bench.run_for(5);
   CHECK(bench.master->counters().error_passive == 1);

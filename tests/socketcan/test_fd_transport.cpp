@@ -78,7 +78,7 @@ TEST_CASE("records that are not a whole classic frame are counted and skipped", 
   REQUIRE(::send(pair.a.fd(), garbage, sizeof garbage, 0) == 5);
   struct can_frame too_long{};
   too_long.can_id = 0x58C;
-  too_long.len = 12;  // a classic frame has at most 8 bytes: never read past that
+  too_long.can_dlc = 12;  // a classic frame has at most 8 bytes: never read past that
   REQUIRE(::send(pair.a.fd(), &too_long, sizeof too_long, 0) == sizeof too_long);
   REQUIRE(pair.a.send(test::frame_from_text("70C#05"), 0) == TransportStatus::Ok);
   hal::CanFrame in;
@@ -91,7 +91,7 @@ TEST_CASE("bytes past the DLC are never delivered", "[transport]") {
   Pair pair;
   struct can_frame record{};
   record.can_id = 0x58C;
-  record.len = 3;
+  record.can_dlc = 3;
   for (int i = 0; i < 8; ++i) record.data[i] = 0xEE;
   REQUIRE(::send(pair.a.fd(), &record, sizeof record, 0) == sizeof record);
   hal::CanFrame in;
@@ -113,7 +113,7 @@ TEST_CASE("a closed peer is reported as closed", "[transport]") {
 TEST_CASE("Linux error frames decode to portable error bits", "[transport]") {
   struct can_frame f{};
   f.can_id = CAN_ERR_FLAG | CAN_ERR_BUSOFF;
-  f.len = CAN_ERR_DLC;
+  f.can_dlc = CAN_ERR_DLC;
   CHECK(socketcan::decode_error_frame(f) == hal::can_error::BusOff);
   f.can_id = CAN_ERR_FLAG | CAN_ERR_CRTL;
   f.data[1] = CAN_ERR_CRTL_RX_PASSIVE;

@@ -13,6 +13,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+// can_dlc, not len: kernel headers before 5.11 have only the older name, newer ones keep both.
 namespace quadgrasp::socketcan {
 namespace {
 
@@ -33,7 +34,7 @@ std::uint32_t decode_error_frame(const struct can_frame& frame) {
   if (error_class & CAN_ERR_RESTARTED) bits |= hal::can_error::Restarted;
   if (error_class & CAN_ERR_CRTL) {
     // data[1] is only meaningful when the frame carries it.
-    const bool passive = frame.len > 1 && (frame.data[1] & (CAN_ERR_CRTL_RX_PASSIVE | CAN_ERR_CRTL_TX_PASSIVE));
+    const bool passive = frame.can_dlc > 1 && (frame.data[1] & (CAN_ERR_CRTL_RX_PASSIVE | CAN_ERR_CRTL_TX_PASSIVE));
     bits |= passive ? hal::can_error::ErrorPassive : hal::can_error::Other;
   }
   if (error_class & (CAN_ERR_TX_TIMEOUT | CAN_ERR_LOSTARB | CAN_ERR_TRX)) bits |= hal::can_error::Other;
@@ -44,15 +45,15 @@ void to_linux(const hal::CanFrame& in, struct can_frame& out) {
   std::memset(&out, 0, sizeof out);
   out.can_id = in.extended ? ((in.id & CAN_EFF_MASK) | CAN_EFF_FLAG) : (in.id & CAN_SFF_MASK);
   if (in.rtr) out.can_id |= CAN_RTR_FLAG;
-  out.len = in.dlc > 8 ? 8 : in.dlc;
-  std::memcpy(out.data, in.data, out.len);
+  out.can_dlc = in.dlc > 8 ? 8 : in.dlc;
+  std::memcpy(out.data, in.data, out.can_dlc);
 }
 
 bool from_linux(const struct can_frame& in, hal::CanFrame& out) {
-  if (in.len > 8) return false;
+  if (in.can_dlc > 8) return false;
   out = hal::CanFrame{};
-  out.dlc = in.len;
-  std::memcpy(out.data, in.data, in.len);
+  out.dlc = in.can_dlc;
+  std::memcpy(out.data, in.data, in.can_dlc);
   if (in.can_id & CAN_ERR_FLAG) {
     out.error = true;
     out.id = decode_error_frame(in);
