@@ -3,6 +3,14 @@
 #   quadgrasp_canopen     OS-free protocol: frames, SDO client, CiA 402, the hal::Gripper master
 #   quadgrasp_gripper_sim OS-free CiA 402 gripper simulator (tests, and the program below)
 #   quadgrasp_socketcan   Linux: fd / CAN_RAW transport, monotonic clock, CanGripperSession
+# The protocol code needs neither exceptions nor RTTI, and small targets want neither. A
+# sanitizer build (QUADGRASP_SANITIZE) keeps RTTI: UBSan's vptr check needs the typeinfo of
+# every polymorphic class the tests touch.
+set(no_rtti -fno-rtti)
+if(QUADGRASP_SANITIZE)
+  set(no_rtti "")
+endif()
+
 add_library(quadgrasp_canopen STATIC
   canopen/src/frames.cpp
   canopen/src/texts.cpp
@@ -14,7 +22,7 @@ add_library(quadgrasp_canopen STATIC
 )
 target_include_directories(quadgrasp_canopen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/canopen/include)
 target_link_libraries(quadgrasp_canopen PUBLIC quadgrasp_hal)
-target_compile_options(quadgrasp_canopen PRIVATE -fno-exceptions -fno-rtti -Werror)
+target_compile_options(quadgrasp_canopen PRIVATE -fno-exceptions ${no_rtti} -Werror)
 
 add_library(quadgrasp_gripper_sim STATIC
   sim/src/cia402_gripper_sim.cpp
@@ -22,7 +30,7 @@ add_library(quadgrasp_gripper_sim STATIC
 )
 target_include_directories(quadgrasp_gripper_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
 target_link_libraries(quadgrasp_gripper_sim PUBLIC quadgrasp_canopen)
-target_compile_options(quadgrasp_gripper_sim PRIVATE -fno-exceptions -fno-rtti -Werror)
+target_compile_options(quadgrasp_gripper_sim PRIVATE -fno-exceptions ${no_rtti} -Werror)
 
 add_library(quadgrasp_socketcan STATIC
   src/fd_can_transport.cpp
@@ -32,7 +40,7 @@ add_library(quadgrasp_socketcan STATIC
 )
 target_include_directories(quadgrasp_socketcan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(quadgrasp_socketcan PUBLIC quadgrasp_canopen)
-target_compile_options(quadgrasp_socketcan PRIVATE -fno-exceptions -fno-rtti -Werror)
+target_compile_options(quadgrasp_socketcan PRIVATE -fno-exceptions ${no_rtti} -Werror)
 
 add_executable(quadgrasp-gripper-sim sim/main.cpp)
 target_link_libraries(quadgrasp-gripper-sim PRIVATE quadgrasp_gripper_sim quadgrasp_socketcan)
