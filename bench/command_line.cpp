@@ -1,0 +1,151 @@
+#include "command_line.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#ifndef QUADGRASP_BENCH_DATA_DIR
+#define QUADGRASP_BENCH_DATA_DIR "bench/data"
+#endif
+
+namespace quadgrasp::bench {
+namespace {
+
+bool parse_int(const std::string& text, int low, int high, int& value) {
+  errno = 0;
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (errno != 0 || end == text.c_str() || *end != '\0' || v < low || v > high) return false;
+  value = static_cast<int>(v);
+  return true;
+}
+
+bool parse_pixels(const std::string& text, float& value) {
+  errno = 0;
+  char* end = nullptr;
+  const float v = std::strtof(text.c_str(), &end);
+  if (errno != 0 || end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < 0.0f)
+    return false;
+  value = v;
+  return true;
+}
+
+bool parse_size(const std::string& text, int& width, int& height) {
+  const std::size_t x = text.find('x');
+  return x != std::string::npos && parse_int(text.substr(0, x), 64, 65535, width) &&
+         parse_int(text.substr(x + 1), 64, 65535, height);
+}
+
+bool parse_command(const std::string& word, Command& command) {
+  static const struct { const char* name; Command command; } kCommands[] = {
+      {"all", Command::All},       {"plan", Command::Plan},   {"levels", Command::Levels},
+      {"phases", Command::Phases}, {"worst", Command::Worst}, {"memory", Command::Memory},
+      {"help", Command::Help}};
+  for (const auto& c : kCommands)
+    if (word == c.name) {
+      command = c.command;
+      return true;
+    }
+  return false;
+}
+
+// One "--name value" option; false with `error` set when it is unknown or its value is bad.
+bool apply_option(const std::string& name, const std::string& value, BenchOptions& o,
+                  std::string& error) {
+  GripperModel& g = o.config.gripper;
+  bool ok = true;
+  if (name == "--runs") ok = parse_int(value, 1, 100000000, o.runs);
+  else if (name == "--warmup") ok = parse_int(value, 0, 100000000, o.warmup);
+  else if (name == "--exhaustive-runs") ok = parse_int(value, 1, 100000000, o.exhaustive_runs);
+  else if (name == "--csv") o.csv_path = value;
+  else if (name == "--svg") o.svg_path = value;
+  else if (name == "--data") o.data_dir = value;
+  else if (name == "--size") ok = parse_size(value, o.worst_width, o.worst_height);
+  else if (name == "--max-opening") ok = parse_pixels(value, g.max_opening_px);
+  else if (name == "--finger-width") ok = parse_pixels(value, g.finger_width_px);
+  else if (name == "--finger-depth") ok = parse_pixels(value, g.finger_depth_px);
+  else if (name == "--clearance") ok = parse_pixels(value, g.clearance_px);
+  else {
+    error = "unknown option '" + name + "' (see --help)";
+    return false;
+  }
+  if (!ok) error = "bad value '" + value + "' for " + name + " (see --help)";
+  return ok;
+}
+
+}  // namespace
+
+bool parse_command_line(int argc, const char* const* argv, BenchOptions& o, std::string& error) {
+  o.data_dir = QUADGRASP_BENCH_DATA_DIR;
+  int i = 1;
+  if (i < argc && argv[i][0] != '-') {
+    if (!parse_command(argv[i], o.command)) {
+      error = std::string("unknown command '") + argv[i] + "' (see --help)";
+      return false;
+    }
+    ++i;
+  }
+  for (; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      o.command = Command::Help;
+      return true;
+    }
+    if (arg.rfind("--", 0) != 0) {
+      if (o.command != Command::Plan) {
+        error = "unexpected argument '" + arg + "': only 'plan' takes image files";
+        return false;
+      }
+      o.images.push_back(arg);
+      continue;
+    }
+    if (i + 1 >= argc) {
+      error = "option " + arg + " needs a value (see --help)";
+      return false;
+    }
+    if (!apply_option(arg, argv[++i], o, error)) return false;
+  }
+  if (o.command == Command::Plan && o.images.empty()) {
+    error = "plan needs at least one IMAGE.pgm";
+    return false;
+  }
+  if (validate(o.config) != Status::Ok) {
+    error = "the gripper options make an invalid planner configuration";
+    return false;
+  }
+  return true;
+}
+
+const char* usage_text() {
+  return R"(usage: quadgrasp-bench [COMMAND] [OPTIONS]
+
+Worst-case timing and memory benches of the quadgrasp planner.
+
+commands:
+  (none), all        every table below, in order
+  plan IMAGE.pgm...  whole plan per image; one line each:
+                     NAME median_us=.. p99_us=.. max_us=.. min_us=.. p99_9_us=.. level=.. status=..
+  levels             levels 1..7 forced (no early stopping) beside the paper's Table I
+  phases             per-phase times on 256x256, 640x480, 1024x1024 frames, and the
+                     exhaustive reference planner's time and cost ratio
+  worst              inputs built to be hard, and the worst-case work bound
+  memory             static footprint per frame capacity and peak stack of a plan
+
+options:
+  --runs N             measured runs per input (default: plan 10000, others 1000)
+  --warmup N           unmeasured runs first (default 100)
+  --exhaustive-runs N  runs of the exhaustive planner per input (default 20)
+  --csv FILE           also write every table's rows to FILE
+  --svg FILE           levels: write the time-per-level plot (paper's Fig. 12) to FILE
+  --data DIR           the bundled silhouettes (default: the source tree's bench/data)
+  --size WxH           frame size of the generated worst cases (default 640x480)
+  --max-opening PX  --finger-width PX  --finger-depth PX  --clearance PX
+                       the gripper, in pixels (defaults 160, 24, 12, 2)
+
+exit status: 0 done, 1 an input or output file could not be read or written,
+             2 bad command line. Timing targets are reported, never enforced.
+)";
+}
+
+}  // namespace quadgrasp::bench

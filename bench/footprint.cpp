@@ -1,0 +1,45 @@
+// Compiled once per capacity (bench/CMakeLists.txt), with QUADGRASP_MAX_* and
+// QUADGRASP_FOOTPRINT_FUNCTION defined. It only takes sizeof of core types: it emits no core
+// symbol, so units of different capacities never meet at link time.
+#include "footprint.h"
+
+#include "quadgrasp/plan_result.hpp"
+#include "quadgrasp/workspace.hpp"
+
+#ifndef QUADGRASP_FOOTPRINT_FUNCTION
+#error "define QUADGRASP_FOOTPRINT_FUNCTION to the reporting function's name"
+#endif
+
+namespace {
+
+using quadgrasp::Workspace;
+
+QuadgraspFootprint make_footprint() {
+  QuadgraspFootprint f{};
+  f.max_width = quadgrasp::kMaxWidth;
+  f.max_height = quadgrasp::kMaxHeight;
+  f.node_capacity = quadgrasp::kMaxNodes;
+  f.candidate_capacity = quadgrasp::kMaxCandidatesPerLevel;
+  f.workspace_bytes = sizeof(Workspace);
+  f.plan_result_bytes = sizeof(quadgrasp::PlanResult);
+  const auto add = [&f](const char* name, size_t bytes) {
+    f.member_names[f.member_count] = name;
+    f.member_bytes[f.member_count++] = bytes;
+  };
+  add("part mask", sizeof(Workspace::part_mask_pixels));
+  add("boundary image", sizeof(Workspace::boundary_image_pixels));
+  add("background runs", sizeof(quadgrasp::SegmentationBuffers::background));
+  add("part runs", sizeof(quadgrasp::SegmentationBuffers::filled));
+  add("component areas", sizeof(quadgrasp::SegmentationBuffers::component_area));
+  add("boundary list", sizeof(Workspace::boundary));
+  add("node pool", sizeof(Workspace::windows));
+  add("candidates", sizeof(Workspace::candidates));
+  return f;
+}
+
+}  // namespace
+
+extern "C" const QuadgraspFootprint* QUADGRASP_FOOTPRINT_FUNCTION(void) {
+  static const QuadgraspFootprint footprint = make_footprint();
+  return &footprint;
+}

@@ -1,0 +1,26 @@
+#include "phase_recorder.hpp"
+
+namespace quadgrasp::bench {
+
+void PhaseRecorder::start() {
+  for (bool& r : ran_) r = false;
+  start_ = last_ = BenchClock::now();
+}
+
+void PhaseRecorder::phase_done(PlanPhase phase, int level) {
+  const BenchClock::time_point now = BenchClock::now();
+  int slot = kSegmentationSlot;
+  if (phase == PlanPhase::BoundaryImage) slot = kBoundarySlot;
+  if (phase == PlanPhase::Level) slot = level >= 1 && level <= kMaxLevels ? level_slot(level) : -1;
+  if (slot >= 0) {
+    slot_us_[slot] = microseconds_between(last_, now);
+    ran_[slot] = true;
+  }
+  last_ = now;
+}
+
+double PhaseRecorder::slot_us(int slot) const {
+  return slot >= 0 && slot < kPhaseSlots && ran_[slot] ? slot_us_[slot] : -1.0;
+}
+
+}  // namespace quadgrasp::bench

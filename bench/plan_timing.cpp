@@ -1,0 +1,54 @@
+#include "plan_timing.hpp"
+
+#include "stopwatch.hpp"
+
+namespace quadgrasp::bench {
+namespace {
+
+Workspace g_workspace;
+
+void keep_phases(const PhaseRecorder& recorder, TimedPlans& out) {
+  for (int slot = 0; slot < kPhaseSlots; ++slot) {
+    const double us = recorder.slot_us(slot);
+    if (us >= 0.0) out.phase_us[slot].push_back(us);
+  }
+}
+
+}  // namespace
+
+Workspace& bench_workspace() { return g_workspace; }
+
+TimedPlans time_plan(const ImageView& image, const PlannerConfig& config,
+                     const TimingSettings& settings) {
+  TimedPlans out;
+  out.total_us.reserve(static_cast<std::size_t>(settings.runs));
+  if (settings.phases)
+    for (auto& v : out.phase_us) v.reserve(static_cast<std::size_t>(settings.runs));
+  PhaseRecorder recorder;
+  PlanObserver* observer = settings.phases ? &recorder : nullptr;
+  for (int i = 0; i < settings.warmup; ++i) plan(image, config, g_workspace, out.result, observer);
+  for (int i = 0; i < settings.runs; ++i) {
+    recorder.start();
+    const BenchClock::time_point start = BenchClock::now();
+    plan(image, config, g_workspace, out.result, observer);
+    const BenchClock::time_point end = BenchClock::now();
+    out.total_us.push_back(microseconds_between(start, end));
+    if (settings.phases) keep_phases(recorder, out);
+  }
+  return out;
+}
+
+TimedPlans time_exhaustive_plan(const ImageView& image, const PlannerConfig& config,
+                                const TimingSettings& settings) {
+  TimedPlans out;
+  out.total_us.reserve(static_cast<std::size_t>(settings.runs));
+  for (int i = 0; i < settings.warmup; ++i) plan_exhaustive(image, config, g_workspace, out.result);
+  for (int i = 0; i < settings.runs; ++i) {
+    const BenchClock::time_point start = BenchClock::now();
+    plan_exhaustive(image, config, g_workspace, out.result);
+    out.total_us.push_back(microseconds_between(start, BenchClock::now()));
+  }
+  return out;
+}
+
+}  // namespace quadgrasp::bench

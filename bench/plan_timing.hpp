@@ -1,0 +1,31 @@
+#pragma once
+// Runs the planner many times on one frame and keeps every run's duration: warm-up runs first
+// (caches, branch predictors, page faults of the workspace), then the measured runs.
+#include <vector>
+
+#include "phase_recorder.hpp"
+#include "quadgrasp/planner.hpp"
+
+namespace quadgrasp::bench {
+
+struct TimingSettings {
+  int runs = 1000;
+  int warmup = 50;
+  bool phases = false;  // also time each phase (through PhaseRecorder: ~7 clock reads a plan)
+};
+
+struct TimedPlans {
+  std::vector<double> total_us;                  // one per measured run
+  std::vector<double> phase_us[kPhaseSlots];     // per slot, one per run in which it ran
+  PlanResult result;                             // of the last run (plans are deterministic)
+};
+
+// The one workspace of the bench program (tens of MB at the default capacity: static storage).
+Workspace& bench_workspace();
+
+TimedPlans time_plan(const ImageView& image, const PlannerConfig& config,
+                     const TimingSettings& settings);
+TimedPlans time_exhaustive_plan(const ImageView& image, const PlannerConfig& config,
+                                const TimingSettings& settings);
+
+}  // namespace quadgrasp::bench

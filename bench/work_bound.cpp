@@ -1,0 +1,46 @@
+#include "work_bound.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "quadgrasp/config.hpp"
+
+namespace quadgrasp::bench {
+namespace {
+
+std::uint64_t steps(double distance, double step) {
+  return static_cast<std::uint64_t>(std::ceil(distance / step)) + 1;
+}
+
+}  // namespace
+
+WorkBound work_bound(const PlannerConfig& config, std::uint64_t frame_pixels) {
+  WorkBound b;
+  b.levels = config.max_level;
+  b.boundary_pixels = frame_pixels;
+  // Level L holds at most 4^(L-1) windows, each with boundary, and the pool caps their sum.
+  std::uint64_t windows = 0, per_level = 1, checks = 0;
+  for (int level = 1; level <= b.levels; ++level, per_level *= 4) {
+    const std::uint64_t here = std::min(per_level, std::min<std::uint64_t>(frame_pixels, kMaxNodes - std::min<std::uint64_t>(windows, kMaxNodes)));
+    windows += here;
+    checks += std::min<std::uint64_t>(here * kCoreContactsPerWindow, kMaxCandidatesPerLevel);
+  }
+  b.windows = windows;
+  b.candidates = windows * kCoreContactsPerWindow;
+  const GripperModel& g = config.gripper;
+  const std::uint64_t march = steps(g.max_opening_px, kCoreMarchStepPx) + kCoreBisectionSteps;
+  b.steps_per_candidate =
+      steps(kCoreOutlineReachPx, kCoreOutlineStepPx) + kCoreBisectionSteps + 2 * march;
+  b.collision_checks = checks;
+  const double depth = g.finger_depth_px + g.clearance_px - config.contact_band_px;
+  const std::uint64_t finger = (static_cast<std::uint64_t>(std::max(0.0, depth) / kCoreFingerPitchPx) + 1) *
+                               (static_cast<std::uint64_t>(g.finger_width_px / kCoreFingerPitchPx) + 1);
+  b.samples_per_check = steps(g.max_opening_px, kCoreMarchStepPx) + 2 * finger;
+  // Per level: three partitions, the orientation spread and the midline scan read every boundary
+  // pixel of the level once each, and each midline crossing is looked up in its window again.
+  b.boundary_visits = static_cast<std::uint64_t>(b.levels) * frame_pixels *
+                      (5 + kCoreContactsPerWindow);
+  return b;
+}
+
+}  // namespace quadgrasp::bench
