@@ -23,6 +23,7 @@ struct BenchContext {
     s.runs = options.runs > 0 ? options.runs : default_runs;
     s.warmup = options.warmup;
     s.phases = phases;
+    s.breathe = options.realtime;
     return s;
   }
 };

@@ -92,6 +92,10 @@ bool parse_command_line(int argc, const char* const* argv, BenchOptions& o, std:
       o.command = Command::Help;
       return true;
     }
+    if (arg == "--realtime") {
+      o.realtime = true;
+      continue;
+    }
     if (arg.rfind("--", 0) != 0) {
       if (o.command != Command::Plan) {
         error = "unexpected argument '" + arg + "': only 'plan' takes image files";
@@ -139,6 +143,8 @@ options:
   --csv FILE           also write every table's rows to FILE
   --svg FILE           levels: write the time-per-level plot (paper's Fig. 12) to FILE
   --data DIR           the bundled silhouettes (default: the source tree's bench/data)
+  --realtime           run as SCHED_FIFO 1 with memory locked (needs root or
+                       CAP_SYS_NICE), so other processes do not preempt a plan
   --size WxH           frame size of the generated worst cases (default 640x480)
   --max-opening PX  --finger-width PX  --finger-depth PX  --clearance PX
                        the gripper, in pixels (defaults 160, 24, 12, 2)

@@ -1,6 +1,7 @@
 #include "machine.hpp"
 
 #include <sched.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -51,7 +52,17 @@ std::string pin_to_one_cpu() {
   return "pinned to cpu " + std::to_string(cpu);
 }
 
-MachineDescription describe_machine(const std::string& pinning) {
+std::string enter_realtime() {
+  sched_param priority{};
+  priority.sched_priority = 1;
+  if (sched_setscheduler(0, SCHED_FIFO, &priority) != 0)
+    return std::string("SCHED_OTHER (SCHED_FIFO refused: ") + std::strerror(errno) + ")";
+  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+    return std::string("SCHED_FIFO 1, memory not locked: ") + std::strerror(errno);
+  return "SCHED_FIFO 1, memory locked";
+}
+
+MachineDescription describe_machine(const std::string& pinning, const std::string& scheduling) {
   MachineDescription m;
   m.cpu_model = cpu_model();
   m.online_cpus = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
@@ -59,6 +70,7 @@ MachineDescription describe_machine(const std::string& pinning) {
   m.build_type = QUADGRASP_BENCH_BUILD_TYPE;
   m.capacity = std::to_string(kMaxWidth) + "x" + std::to_string(kMaxHeight);
   m.pinning = pinning;
+  m.scheduling = scheduling;
   return m;
 }
 

@@ -12,7 +12,7 @@ namespace {
 
 void print_machine(std::ostream& out, const MachineDescription& m, const BenchOptions& o) {
   out << "quadgrasp-bench: cpu \"" << m.cpu_model << "\" (" << m.online_cpus << " online), "
-      << m.pinning << ", " << m.compiler << ", " << m.build_type << " build, core capacity "
+      << m.pinning << ", " << m.scheduling << ", " << m.compiler << ", " << m.build_type << " build, core capacity "
       << m.capacity << ", gripper opening " << o.config.gripper.max_opening_px << " px, fingers "
       << o.config.gripper.finger_width_px << "x" << o.config.gripper.finger_depth_px
       << " px, clearance " << o.config.gripper.clearance_px << " px\n";
@@ -69,7 +69,9 @@ int main(int argc, char** argv) {
     std::cerr << "quadgrasp-bench: " << error << '\n';
     return kExitInputError;
   }
-  const MachineDescription machine = describe_machine(pin_to_one_cpu());
+  const std::string pinning = pin_to_one_cpu();
+  const MachineDescription machine =
+      describe_machine(pinning, options.realtime ? enter_realtime() : "SCHED_OTHER");
   print_machine(std::cout, machine, options);
   csv.add({"machine", machine.cpu_model, machine.capacity, machine.compiler, 0, machine.build_type,
            {}, -1, -1, double(machine.online_cpus), machine.pinning});

@@ -47,8 +47,9 @@ std::vector<std::string> comparison_row(const Comparison& c) {
           c.plan.status == Status::Ok ? format_number(c.plan.grasp.cost, 3) : status_name(c.plan.status),
           c.exhaustive.status == Status::Ok ? format_number(c.exhaustive.grasp.cost, 3)
                                             : status_name(c.exhaustive.status),
+          both ? format_number(c.plan.grasp.cost - c.exhaustive.grasp.cost, 3) : "-",
           both && c.exhaustive.grasp.cost > 0
-              ? format_number(c.plan.grasp.cost / c.exhaustive.grasp.cost, 3) : "-"};
+              ? format_number(c.plan.grasp.cost / c.exhaustive.grasp.cost, 2) : "-"};
 }
 
 }  // namespace
@@ -58,6 +59,7 @@ int run_phases_command(BenchContext& context) {
   TimingSettings exhaustive_settings;
   exhaustive_settings.runs = context.options.exhaustive_runs;
   exhaustive_settings.warmup = 1;
+  exhaustive_settings.breathe = context.options.realtime;
   std::vector<Comparison> comparisons;
   for (const FrameSize& size : standard_frame_sizes()) {
     context.out << "\n== End to end by phase, " << size.width << "x" << size.height << " frames, "
@@ -90,9 +92,11 @@ int run_phases_command(BenchContext& context) {
   context.out << "\n== Quadtree planner against the exhaustive reference (every boundary pixel, "
               << exhaustive_settings.runs << " runs)\n"
               << "   time ratio = exhaustive / quadtree; cost ratio = quadtree cost / global "
-                 "minimum (1.000 = optimal)\n";
+                 "minimum (1 = optimal);\n"
+              << "   cost_gap = quadtree cost - global minimum (the acceptance bound is "
+              << format_number(context.options.config.acceptance_bound, 2) << ")\n";
   TextTable table({"input", "plan_us", "exhaustive_us", "time_ratio", "plan_cost",
-                   "optimal_cost", "cost_ratio"});
+                   "optimal_cost", "cost_gap", "cost_ratio"});
   for (const Comparison& c : comparisons) table.add_row(comparison_row(c));
   table.print(context.out);
   return kExitOk;

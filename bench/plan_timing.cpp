@@ -1,11 +1,21 @@
 #include "plan_timing.hpp"
 
+#include <thread>
+
 #include "stopwatch.hpp"
 
 namespace quadgrasp::bench {
 namespace {
 
 Workspace g_workspace;
+
+// Sleeps outside the measurement once `since` is 800 ms old; see TimingSettings::breathe.
+void breathe_if_due(const TimingSettings& settings, BenchClock::time_point& since) {
+  using namespace std::chrono_literals;
+  if (!settings.breathe || BenchClock::now() - since < 800ms) return;
+  std::this_thread::sleep_for(100ms);
+  since = BenchClock::now();
+}
 
 void keep_phases(const PhaseRecorder& recorder, TimedPlans& out) {
   for (int slot = 0; slot < kPhaseSlots; ++slot) {
@@ -27,7 +37,9 @@ TimedPlans time_plan(const ImageView& image, const PlannerConfig& config,
   PhaseRecorder recorder;
   PlanObserver* observer = settings.phases ? &recorder : nullptr;
   for (int i = 0; i < settings.warmup; ++i) plan(image, config, g_workspace, out.result, observer);
+  BenchClock::time_point since = BenchClock::now();
   for (int i = 0; i < settings.runs; ++i) {
+    breathe_if_due(settings, since);
     recorder.start();
     const BenchClock::time_point start = BenchClock::now();
     plan(image, config, g_workspace, out.result, observer);
@@ -43,7 +55,9 @@ TimedPlans time_exhaustive_plan(const ImageView& image, const PlannerConfig& con
   TimedPlans out;
   out.total_us.reserve(static_cast<std::size_t>(settings.runs));
   for (int i = 0; i < settings.warmup; ++i) plan_exhaustive(image, config, g_workspace, out.result);
+  BenchClock::time_point since = BenchClock::now();
   for (int i = 0; i < settings.runs; ++i) {
+    breathe_if_due(settings, since);
     const BenchClock::time_point start = BenchClock::now();
     plan_exhaustive(image, config, g_workspace, out.result);
     out.total_us.push_back(microseconds_between(start, BenchClock::now()));

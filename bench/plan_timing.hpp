@@ -12,6 +12,9 @@ struct TimingSettings {
   int runs = 1000;
   int warmup = 50;
   bool phases = false;  // also time each phase (through PhaseRecorder: ~7 clock reads a plan)
+  // Under SCHED_FIFO: sleep 100 ms, unmeasured, after every 800 ms of runs, so the kernel's
+  // real-time throttling (950 ms a second by default) never stops the process mid-plan.
+  bool breathe = false;
 };
 
 struct TimedPlans {

@@ -13,28 +13,32 @@
 namespace quadgrasp::bench {
 namespace {
 
-constexpr int kDefaultWorstRuns = 1000;
+// Fewer than the other tables: the hardest inputs take tens of milliseconds a plan.
+constexpr int kDefaultWorstRuns = 100;
 
-std::string slot_name(int slot) {
-  if (slot == kSegmentationSlot) return "segmentation";
-  if (slot == kBoundarySlot) return "boundary";
-  return "level " + std::to_string(slot - 1);
-}
-
-// The phase with the largest median, and its share of the median plan.
-std::string costliest_phase(TimedPlans& timed, double total_median) {
-  int worst = -1;
-  double worst_median = -1;
-  for (int slot = 0; slot < kPhaseSlots; ++slot) {
-    if (timed.phase_us[slot].empty()) continue;
-    const double median = summarize(timed.phase_us[slot]).median;
-    if (median > worst_median) {
-      worst_median = median;
-      worst = slot;
+// Where the median plan's time goes: segmentation, boundary image, and the quadtree search
+// (all levels), each as a share of the median plan, plus the costliest level.
+std::vector<std::string> phase_shares(TimedPlans& timed, double total_median) {
+  const auto share = [&](std::vector<double>& samples) {
+    return samples.empty() || total_median <= 0
+               ? std::string("-")
+               : format_number(100.0 * summarize(samples).median / total_median, 0) + "%";
+  };
+  double search = 0, worst_level_us = -1;
+  int worst_level = 0;
+  for (int level = 1; level <= kMaxLevels; ++level) {
+    std::vector<double>& samples = timed.phase_us[level_slot(level)];
+    if (samples.empty()) continue;
+    const double median = summarize(samples).median;
+    search += median;
+    if (median > worst_level_us) {
+      worst_level_us = median;
+      worst_level = level;
     }
   }
-  if (worst < 0 || total_median <= 0) return "-";
-  return slot_name(worst) + " " + format_number(100.0 * worst_median / total_median, 0) + "%";
+  return {share(timed.phase_us[kSegmentationSlot]), share(timed.phase_us[kBoundarySlot]),
+          total_median > 0 && worst_level > 0 ? format_number(100.0 * search / total_median, 0) + "%" : "-",
+          worst_level > 0 ? std::to_string(worst_level) + ": " + format_number(worst_level_us, 0) + " us" : "-"};
 }
 
 struct MeasuredWork {
@@ -83,7 +87,8 @@ void print_bound(BenchContext& context, const WorkBound& b, const MeasuredWork& 
   table.print(context.out);
   if (m.us_per_too_wide_candidate > 0)
     context.out << "At the measured " << format_number(m.us_per_too_wide_candidate * 1000.0, 0)
-                << " ns per too-wide contact (a full-length march), the contact bound alone is "
+                << " ns of plan per contact on wider-than-opening (every march full length), "
+                   "the contact bound alone is "
                 << format_number(b.candidates * m.us_per_too_wide_candidate / 1000.0, 1)
                 << " ms.\n";
   context.out << "Measured maximum plan time: " << format_number(m.max_us, 1) << " us ("
@@ -104,16 +109,20 @@ int run_worst_command(BenchContext& context) {
   context.out << "\n== Worst-case inputs, " << w << "x" << h << ", " << settings.runs
               << " runs each (us)\n";
   TextTable table({"input", "status", "level", "points", "median", "p99", "p99.9", "max",
-                   "costliest phase", "stresses"});
+                   "segm", "bound", "search", "costliest level"});
+  TextTable stresses({"input", "what it stresses"});
   MeasuredWork measured;
   for (const WorstCaseInput& input : inputs) {
     TimedPlans timed = time_plan(input.frame.view(), context.options.config, settings);
     const Summary s = summarize(timed.total_us);
     const PlanResult& r = timed.result;
-    table.add_row({input.frame.name, status_name(r.status), std::to_string(r.level),
-                   std::to_string(r.candidates), format_number(s.median, 1),
-                   format_number(s.p99, 1), format_number(s.p999, 1), format_number(s.max, 1),
-                   costliest_phase(timed, s.median), input.stress});
+    std::vector<std::string> row = {input.frame.name, status_name(r.status), std::to_string(r.level),
+                                    std::to_string(r.candidates), format_number(s.median, 1),
+                                    format_number(s.p99, 1), format_number(s.p999, 1),
+                                    format_number(s.max, 1)};
+    for (std::string& cell : phase_shares(timed, s.median)) row.push_back(std::move(cell));
+    table.add_row(std::move(row));
+    stresses.add_row({input.frame.name, input.stress});
     context.csv.add({"worst", input.frame.name, input.frame.size_name(), "total", r.level,
                      status_name(r.status), s, static_cast<long long>(r.candidates), -1, 0, ""});
     note_work(r, input.frame.name, s.max, measured);
@@ -121,6 +130,9 @@ int run_worst_command(BenchContext& context) {
       measured.us_per_too_wide_candidate = s.median / static_cast<double>(r.candidates);
   }
   table.print(context.out);
+  context.out << "   segm / bound / search: median shares of segmentation, boundary image and all "
+                 "quadtree levels\n\n";
+  stresses.print(context.out);
   print_bound(context, work_bound(context.options.config, static_cast<std::uint64_t>(w) * h),
               measured, std::to_string(w) + "x" + std::to_string(h));
   return kExitOk;
