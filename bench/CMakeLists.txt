@@ -24,8 +24,8 @@ target_include_directories(quadgrasp_bench_footprint_linked PRIVATE ${CMAKE_CURR
 target_compile_definitions(quadgrasp_bench_footprint_linked PRIVATE
   QUADGRASP_FOOTPRINT_FUNCTION=quadgrasp_footprint_linked)
 
-add_executable(quadgrasp-bench
-  main.cpp
+# Everything but main(), so bench/tests can test the pieces.
+add_library(quadgrasp_bench_parts STATIC
   command_line.cpp
   machine.cpp
   statistics.cpp
@@ -46,8 +46,16 @@ add_executable(quadgrasp-bench
   memory_table.cpp
   ${QUADGRASP_BENCH_FOOTPRINTS}
   $<TARGET_OBJECTS:quadgrasp_bench_footprint_linked>)
-target_link_libraries(quadgrasp-bench PRIVATE quadgrasp_core Threads::Threads)
-target_compile_definitions(quadgrasp-bench PRIVATE
+target_include_directories(quadgrasp_bench_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(quadgrasp_bench_parts PUBLIC quadgrasp_core Threads::Threads)
+target_compile_definitions(quadgrasp_bench_parts PRIVATE
   QUADGRASP_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   QUADGRASP_BENCH_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+add_executable(quadgrasp-bench main.cpp)
+target_link_libraries(quadgrasp-bench PRIVATE quadgrasp_bench_parts)
 install(TARGETS quadgrasp-bench RUNTIME DESTINATION bin)
+
+if(QUADGRASP_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,107 @@
+// The bench's inputs do what docs/bench.md says they do to the planner.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "frame_embedding.hpp"
+#include "image_file.hpp"
+#include "plan_timing.hpp"
+#include "worst_case_inputs.hpp"
+
+using namespace quadgrasp;
+using namespace quadgrasp::bench;
+
+namespace {
+
+const WorstCaseInput& find_input(const std::vector<WorstCaseInput>& inputs, const std::string& name) {
+  const auto it = std::find_if(inputs.begin(), inputs.end(),
+                               [&](const WorstCaseInput& w) { return w.frame.name == name; });
+  REQUIRE(it != inputs.end());
+  return *it;
+}
+
+PlanResult plan_once(const GreyFrame& frame) {
+  PlanResult result;
+  plan(frame.view(), PlannerConfig{}, bench_workspace(), result);
+  return result;
+}
+
+GreyFrame hammer() {
+  GreyFrame frame;
+  std::string error;
+  REQUIRE(read_pgm_file(QUADGRASP_BENCH_DATA_DIR "/hammer-11.pgm", frame, error));
+  return frame;
+}
+
+long part_pixels(const GreyFrame& f) {
+  return std::count_if(f.pixels.begin(), f.pixels.end(), [](std::uint8_t p) { return p > 127; });
+}
+
+}  // namespace
+
+TEST_CASE("worst-case inputs have the asked size and the same pixels every time") {
+  const auto first = generated_worst_cases(320, 240);
+  const auto second = generated_worst_cases(320, 240);
+  REQUIRE(first.size() == 9);
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    CHECK(first[i].frame.width == 320);
+    CHECK(first[i].frame.height == 240);
+    CHECK(first[i].frame.pixels == second[i].frame.pixels);
+    CHECK_FALSE(first[i].stress.empty());
+  }
+}
+
+TEST_CASE("the empty frame has no part and the border part is clipped") {
+  const auto inputs = generated_worst_cases(640, 480);
+  CHECK(plan_once(find_input(inputs, "empty").frame).status == Status::NoPart);
+  CHECK(plan_once(find_input(inputs, "touching-border").frame).status == Status::PartClipped);
+}
+
+TEST_CASE("the part wider than the opening is searched to the last level and fails") {
+  const auto inputs = generated_worst_cases(640, 480);
+  const PlanResult r = plan_once(find_input(inputs, "wider-than-opening").frame);
+  CHECK(r.status != Status::Ok);
+  CHECK(r.candidates > 0);
+  CHECK(r.rejected.too_wide == r.candidates);
+  CHECK((r.level == PlannerConfig{}.max_level || r.status == Status::PoolFull));
+}
+
+TEST_CASE("the checkerboard's holes are filled into one block") {
+  const auto inputs = generated_worst_cases(640, 480);
+  const PlanResult r = plan_once(find_input(inputs, "checkerboard").frame);
+  const double inner = (640.0 - 8) * (480.0 - 8);
+  CHECK(r.part.area_px > 0.99 * inner);
+  CHECK(r.part.area_px <= inner);
+}
+
+TEST_CASE("the blobs are thousands of components and the comb and gear give no grasp") {
+  const auto inputs = generated_worst_cases(640, 480);
+  CHECK(plan_once(find_input(inputs, "many-blobs").frame).part.parts_in_view > 1000);
+  const PlanResult comb = plan_once(find_input(inputs, "comb").frame);
+  CHECK(comb.status != Status::Ok);
+  CHECK(comb.candidates > 1000);
+  const PlanResult gear = plan_once(find_input(inputs, "gear").frame);
+  CHECK(gear.status != Status::Ok);
+  CHECK(gear.rejected.outside_cone > 0);
+}
+
+TEST_CASE("a silhouette embedded in a larger frame keeps every pixel, centred") {
+  const GreyFrame part = hammer();
+  const GreyFrame frame = embed_centred(part, 640, 480);
+  CHECK(frame.name == "hammer-11@640x480");
+  CHECK(part_pixels(frame) == part_pixels(part));
+  const PlanResult r = plan_once(frame);
+  REQUIRE(r.status == Status::Ok);
+  CHECK(std::abs((r.part.min_x + r.part.max_x) / 2.0 - 320.0) < 20.0);
+  CHECK(std::abs((r.part.min_y + r.part.max_y) / 2.0 - 240.0) < 20.0);
+}
+
+TEST_CASE("a silhouette too large for the frame is scaled down to fit its margin") {
+  const GreyFrame frame = embed_centred(hammer(), 128, 128);
+  const PlanResult r = plan_once(frame);
+  CHECK(r.part.min_x >= 16);
+  CHECK(r.part.min_y >= 16);
+  CHECK(r.part.max_x < 128 - 16);
+  CHECK(r.part.max_y < 128 - 16);
+  CHECK(part_pixels(frame) > 0);
+}
