@@ -9,12 +9,15 @@ namespace {
 
 Workspace g_workspace;
 
-// Sleeps outside the measurement once `since` is 800 ms old; see TimingSettings::breathe.
-void breathe_if_due(const TimingSettings& settings, BenchClock::time_point& since) {
+// Sleeps outside the measurement once the last sleep is 800 ms old; see
+// TimingSettings::breathe. The time is the process's, not a call's: runs of consecutive calls
+// add up against the same throttle.
+void breathe_if_due(const TimingSettings& settings) {
   using namespace std::chrono_literals;
-  if (!settings.breathe || BenchClock::now() - since < 800ms) return;
+  static BenchClock::time_point last_breath = BenchClock::now();
+  if (!settings.breathe || BenchClock::now() - last_breath < 800ms) return;
   std::this_thread::sleep_for(100ms);
-  since = BenchClock::now();
+  last_breath = BenchClock::now();
 }
 
 void keep_phases(const PhaseRecorder& recorder, TimedPlans& out) {
@@ -36,10 +39,12 @@ TimedPlans time_plan(const ImageView& image, const PlannerConfig& config,
     for (auto& v : out.phase_us) v.reserve(static_cast<std::size_t>(settings.runs));
   PhaseRecorder recorder;
   PlanObserver* observer = settings.phases ? &recorder : nullptr;
-  for (int i = 0; i < settings.warmup; ++i) plan(image, config, g_workspace, out.result, observer);
-  BenchClock::time_point since = BenchClock::now();
+  for (int i = 0; i < settings.warmup; ++i) {
+    breathe_if_due(settings);
+    plan(image, config, g_workspace, out.result, observer);
+  }
   for (int i = 0; i < settings.runs; ++i) {
-    breathe_if_due(settings, since);
+    breathe_if_due(settings);
     recorder.start();
     const BenchClock::time_point start = BenchClock::now();
     plan(image, config, g_workspace, out.result, observer);
@@ -54,10 +59,12 @@ TimedPlans time_exhaustive_plan(const ImageView& image, const PlannerConfig& con
                                 const TimingSettings& settings) {
   TimedPlans out;
   out.total_us.reserve(static_cast<std::size_t>(settings.runs));
-  for (int i = 0; i < settings.warmup; ++i) plan_exhaustive(image, config, g_workspace, out.result);
-  BenchClock::time_point since = BenchClock::now();
+  for (int i = 0; i < settings.warmup; ++i) {
+    breathe_if_due(settings);
+    plan_exhaustive(image, config, g_workspace, out.result);
+  }
   for (int i = 0; i < settings.runs; ++i) {
-    breathe_if_due(settings, since);
+    breathe_if_due(settings);
     const BenchClock::time_point start = BenchClock::now();
     plan_exhaustive(image, config, g_workspace, out.result);
     out.total_us.push_back(microseconds_between(start, BenchClock::now()));
