@@ -41,6 +41,49 @@ std::vector<std::string> phase_shares(TimedPlans& timed, double total_median) {
           worst_level > 0 ? std::to_string(worst_level) + ": " + format_number(worst_level_us, 0) + " us" : "-"};
 }
 
+std::uint64_t total_acceptable(const PlanResult& r) {
+  std::uint64_t acceptable = 0;
+  for (int l = 1; l <= kMaxLevels; ++l) acceptable += r.levels[l].acceptable;
+  return acceptable;
+}
+
+// For inputs with no grasp, the same plan with an acceptance bound no candidate meets: the
+// levels searched are the same, but nothing reaches the collision checks. The difference is the
+// time spent checking fingers and segments of the candidates that passed the cost bound.
+struct CollisionShare {
+  std::string input;
+  double plan_median, unchecked_median;
+  std::uint64_t acceptable;
+};
+
+CollisionShare collision_share(const WorstCaseInput& input, const BenchContext& context,
+                               double plan_median, const PlanResult& result) {
+  PlannerConfig config = context.options.config;
+  config.acceptance_bound = 1.0e-6f;
+  TimingSettings settings = context.timing(kDefaultWorstRuns, false);
+  settings.runs = std::max(5, settings.runs / 4);
+  settings.warmup = std::min(settings.warmup, 5);
+  TimedPlans unchecked = time_plan(input.frame.view(), config, settings);
+  return {input.frame.name, plan_median, summarize(unchecked.total_us).median,
+          total_acceptable(result)};
+}
+
+void print_collision_shares(BenchContext& context, const std::vector<CollisionShare>& shares) {
+  context.out << "\n== Inputs without a grasp: the search with and without collision checks "
+                 "(acceptance bound 1e-6: no candidate reaches them; medians, us)\n";
+  TextTable table({"input", "plan", "no checks", "checks", "share", "checked", "us/check"});
+  for (const CollisionShare& c : shares) {
+    const double checks = c.plan_median - c.unchecked_median;
+    table.add_row({c.input, format_number(c.plan_median, 1), format_number(c.unchecked_median, 1),
+                   format_number(checks, 1),
+                   format_number(100.0 * checks / c.plan_median, 0) + "%",
+                   std::to_string(c.acceptable),
+                   c.acceptable ? format_number(checks / double(c.acceptable), 2) : "-"});
+    context.csv.add({"worst", c.input, "", "collision_checks", 0, "", {}, -1, -1, checks, "us"});
+  }
+  table.print(context.out);
+}
+
 struct MeasuredWork {
   std::uint64_t windows = 0, candidates = 0, checks = 0, boundary = 0;
   int levels = 0;
@@ -112,6 +155,7 @@ int run_worst_command(BenchContext& context) {
                    "segm", "bound", "search", "costliest level"});
   TextTable stresses({"input", "what it stresses"});
   MeasuredWork measured;
+  std::vector<CollisionShare> shares;
   for (const WorstCaseInput& input : inputs) {
     TimedPlans timed = time_plan(input.frame.view(), context.options.config, settings);
     const Summary s = summarize(timed.total_us);
@@ -126,6 +170,8 @@ int run_worst_command(BenchContext& context) {
     context.csv.add({"worst", input.frame.name, input.frame.size_name(), "total", r.level,
                      status_name(r.status), s, static_cast<long long>(r.candidates), -1, 0, ""});
     note_work(r, input.frame.name, s.max, measured);
+    if (r.status != Status::Ok && total_acceptable(r) > 0)
+      shares.push_back(collision_share(input, context, s.median, r));
     if (r.candidates > 0 && r.rejected.too_wide == r.candidates)
       measured.us_per_too_wide_candidate = s.median / static_cast<double>(r.candidates);
   }
@@ -133,6 +179,7 @@ int run_worst_command(BenchContext& context) {
   context.out << "   segm / bound / search: median shares of segmentation, boundary image and all "
                  "quadtree levels\n\n";
   stresses.print(context.out);
+  print_collision_shares(context, shares);
   print_bound(context, work_bound(context.options.config, static_cast<std::uint64_t>(w) * h),
               measured, std::to_string(w) + "x" + std::to_string(h));
   return kExitOk;
