@@ -2,9 +2,9 @@
 
 namespace quadgrasp::bench {
 
-void PhaseRecorder::start() {
+void PhaseRecorder::start(BenchClock::time_point at) {
   for (bool& r : ran_) r = false;
-  start_ = last_ = BenchClock::now();
+  last_ = at;
 }
 
 void PhaseRecorder::phase_done(PlanPhase phase, int level) {

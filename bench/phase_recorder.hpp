@@ -15,14 +15,13 @@ inline int level_slot(int level) { return 1 + level; }
 
 class PhaseRecorder final : public PlanObserver {
  public:
-  // Call just before plan(): later stamps are measured from here.
-  void start();
+  // Call with the time plan() is started at: phase durations are measured from there.
+  void start(BenchClock::time_point at);
   void phase_done(PlanPhase phase, int level) override;
   // Microseconds spent in a slot during the last plan, or a negative value if it did not run.
   double slot_us(int slot) const;
 
  private:
-  BenchClock::time_point start_;
   BenchClock::time_point last_;
   double slot_us_[kPhaseSlots] = {};
   bool ran_[kPhaseSlots] = {};

@@ -45,8 +45,8 @@ TimedPlans time_plan(const ImageView& image, const PlannerConfig& config,
   }
   for (int i = 0; i < settings.runs; ++i) {
     breathe_if_due(settings);
-    recorder.start();
     const BenchClock::time_point start = BenchClock::now();
+    recorder.start(start);
     plan(image, config, g_workspace, out.result, observer);
     const BenchClock::time_point end = BenchClock::now();
     out.total_us.push_back(microseconds_between(start, end));
