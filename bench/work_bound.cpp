@@ -26,20 +26,24 @@ WorkBound work_bound(const PlannerConfig& config, std::uint64_t frame_pixels) {
     checks += std::min<std::uint64_t>(here * kCoreContactsPerWindow, kMaxCandidatesPerLevel);
   }
   b.windows = windows;
-  b.candidates = windows * kCoreContactsPerWindow;
+  // A pixel is tried as a first contact once per plan, however many midlines meet it.
+  b.candidates = std::min<std::uint64_t>(windows * kCoreContactsPerWindow, frame_pixels);
   const GripperModel& g = config.gripper;
   const std::uint64_t march = steps(g.max_opening_px, kCoreMarchStepPx) + kCoreBisectionSteps;
   b.steps_per_candidate =
       steps(kCoreOutlineReachPx, kCoreOutlineStepPx) + kCoreBisectionSteps + 2 * march;
-  b.collision_checks = checks;
-  const double depth = g.finger_depth_px + g.clearance_px - config.contact_band_px;
-  const std::uint64_t finger = (static_cast<std::uint64_t>(std::max(0.0, depth) / kCoreFingerPitchPx) + 1) *
-                               (static_cast<std::uint64_t>(g.finger_width_px / kCoreFingerPitchPx) + 1);
+  b.collision_checks = std::min(checks, b.candidates);
+  // Each finger reads the pixels of its swept rectangle, any rotation: at most area +
+  // perimeter / 2 + 1 pixel centres lie in a convex region (Nosarzewska's bound).
+  const double depth = std::max(0.0, double(g.finger_depth_px) + g.clearance_px -
+                                         config.contact_band_px + 2 * kCoreFingerMarginPx);
+  const double width = g.finger_width_px + 2 * kCoreFingerMarginPx;
+  const std::uint64_t finger =
+      static_cast<std::uint64_t>(std::floor(depth * width + (depth + width) + 1.0));
   b.samples_per_check = steps(g.max_opening_px, kCoreMarchStepPx) + 2 * finger;
   // Per level: three partitions, the orientation spread and the midline scan read every boundary
-  // pixel of the level once each, and each midline crossing is looked up in its window again.
-  b.boundary_visits = static_cast<std::uint64_t>(b.levels) * frame_pixels *
-                      (5 + kCoreContactsPerWindow);
+  // pixel of the level once each.
+  b.boundary_visits = static_cast<std::uint64_t>(b.levels) * frame_pixels * 5;
   return b;
 }
 

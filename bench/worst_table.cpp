@@ -123,8 +123,8 @@ void print_bound(BenchContext& context, const WorkBound& b, const MeasuredWork& 
   table.add_row({"march steps", count(b.march_steps()), "-"});
   table.add_row({"collision checks (" + count(kMaxCandidatesPerLevel) + "/level)",
                  count(b.collision_checks), count(m.checks)});
-  table.add_row({"samples per check", count(b.samples_per_check), "-"});
-  table.add_row({"collision samples", count(b.collision_samples()), "-"});
+  table.add_row({"pixels per check (segment + fingers)", count(b.samples_per_check), "-"});
+  table.add_row({"collision pixels", count(b.collision_samples()), "-"});
   table.add_row({"boundary pixels", count(b.boundary_pixels), count(m.boundary)});
   table.add_row({"boundary reads by the quadtree", count(b.boundary_visits), "-"});
   table.print(context.out);

@@ -1,6 +1,8 @@
 // The bench's measuring instruments: the stack probe, the phase recorder and the work bound.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "frame_embedding.hpp"
 #include "image_file.hpp"
 #include "plan_timing.hpp"
@@ -61,9 +63,11 @@ TEST_CASE("the phase recorder times segmentation, boundary image and each level 
 TEST_CASE("the work bound follows the pool, the levels and the gripper") {
   PlannerConfig config;
   const WorkBound b = work_bound(config, 640 * 480);
+  CHECK(b.collision_checks <= b.candidates);
   // 1 + 4 + ... + 4^9 windows exceed the pool: the pool is the limit.
   CHECK(b.windows == kMaxNodes);
-  CHECK(b.candidates == kMaxNodes * kCoreContactsPerWindow);
+  // Each pixel is tried once: on a 640x480 frame the pixels, not the windows, are the limit.
+  CHECK(b.candidates == std::min<std::uint64_t>(kMaxNodes * kCoreContactsPerWindow, 640 * 480));
   config.max_level = 3;
   CHECK(work_bound(config, 640 * 480).windows == 1 + 4 + 16);
   PlannerConfig wide;
