@@ -28,3 +28,8 @@ add_test(NAME "bench: an unknown option exits 2"
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:quadgrasp-bench> -DEXPECTED_STATUS=2
           -DEXPECTED_ERROR=--frobnicate -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake
           -- memory --frobnicate 3)
+
+add_test(NAME "bench: footprint units of different capacities define no core symbol"
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+          "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:quadgrasp_bench_footprint_256x256>;$<TARGET_OBJECTS:quadgrasp_bench_footprint_640x480>;$<TARGET_OBJECTS:quadgrasp_bench_footprint_1024x1024>;$<TARGET_OBJECTS:quadgrasp_bench_footprint_linked>,\\;>"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_footprint_symbols.cmake)
