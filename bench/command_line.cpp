@@ -33,8 +33,9 @@ bool parse_pixels(const std::string& text, float& value) {
 
 bool parse_size(const std::string& text, int& width, int& height) {
   const std::size_t x = text.find('x');
-  return x != std::string::npos && parse_int(text.substr(0, x), 64, 65535, width) &&
-         parse_int(text.substr(x + 1), 64, 65535, height);
+  // Nine frames of this size are held at once: 4096x4096 keeps that under 160 MB.
+  return x != std::string::npos && parse_int(text.substr(0, x), 64, 4096, width) &&
+         parse_int(text.substr(x + 1), 64, 4096, height);
 }
 
 bool parse_command(const std::string& word, Command& command) {
@@ -145,7 +146,8 @@ options:
   --data DIR           the bundled silhouettes (default: the source tree's bench/data)
   --realtime           run as SCHED_FIFO 1 with memory locked (needs root or
                        CAP_SYS_NICE), so other processes do not preempt a plan
-  --size WxH           frame size of the generated worst cases (default 640x480)
+  --size WxH           frame size of the generated worst cases, 64..4096 a side
+                       (default 640x480)
   --max-opening PX  --finger-width PX  --finger-depth PX  --clearance PX
                        the gripper, in pixels (defaults 160, 24, 12, 2)
 

@@ -57,6 +57,12 @@ bool read_pgm_file(const std::string& path, GreyFrame& frame, std::string& error
             " out of range";
     return false;
   }
+  // Larger than any frame the core can take: refused before allocating gigabytes.
+  if (width * height > (1L << 26)) {
+    error = path + ": image " + std::to_string(width) + "x" + std::to_string(height) +
+            " too large to read (over 64 Mpx)";
+    return false;
+  }
   if (maxval != 255) {
     error = path + ": maxval " + std::to_string(maxval) + " not supported (only 255)";
     return false;

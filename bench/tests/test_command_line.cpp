@@ -49,6 +49,7 @@ TEST_CASE("bad command lines are refused with a one-line reason") {
   CHECK_FALSE(parse({"levels", "--runs"}, o, error));
   CHECK(error.find("needs a value") != std::string::npos);
   CHECK_FALSE(parse({"worst", "--size", "10x10"}, o, error));
+  CHECK_FALSE(parse({"worst", "--size", "8192x8192"}, o, error));
   CHECK_FALSE(parse({"worst", "stray.pgm"}, o, error));
   CHECK_FALSE(parse({"fly"}, o, error));
   CHECK(error.find("fly") != std::string::npos);

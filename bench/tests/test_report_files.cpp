@@ -71,6 +71,9 @@ TEST_CASE("bad PGM files are refused with one line naming the file and the probl
   const std::string deep = write_file("deep.pgm", "P5 1 1 65535\n\x00\x01");
   CHECK_FALSE(read_pgm_file(deep, frame, error));
   CHECK(error.find("maxval 65535") != std::string::npos);
+  const std::string huge = write_file("huge.pgm", "P5 65535 65535 255\n\x00");
+  CHECK_FALSE(read_pgm_file(huge, frame, error));
+  CHECK(error.find("too large") != std::string::npos);
   CHECK_FALSE(read_pgm_file(temp_path("does-not-exist.pgm"), frame, error));
   CHECK(error.find("cannot open") != std::string::npos);
   CHECK(error.find('\n') == std::string::npos);
