@@ -63,6 +63,7 @@ bool apply_option(const std::string& name, const std::string& value, BenchOption
   else if (name == "--svg") o.svg_path = value;
   else if (name == "--data") o.data_dir = value;
   else if (name == "--size") ok = parse_size(value, o.worst_width, o.worst_height);
+  else if (name == "--frame") ok = parse_size(value, o.plan_frame_width, o.plan_frame_height);
   else if (name == "--max-opening") ok = parse_pixels(value, g.max_opening_px);
   else if (name == "--finger-width") ok = parse_pixels(value, g.finger_width_px);
   else if (name == "--finger-depth") ok = parse_pixels(value, g.finger_depth_px);
@@ -146,6 +147,7 @@ options:
   --data DIR           the bundled silhouettes (default: the source tree's bench/data)
   --realtime           run as SCHED_FIFO 1 with memory locked (needs root or
                        CAP_SYS_NICE), so other processes do not preempt a plan
+  --frame WxH          plan: centre each image in a WxH frame of its background
   --size WxH           frame size of the generated worst cases, 64..4096 a side
                        (default 640x480)
   --max-opening PX  --finger-width PX  --finger-depth PX  --clearance PX

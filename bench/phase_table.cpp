@@ -26,7 +26,8 @@ void add_timing(BenchContext& context, TextTable& table, const GreyFrame& frame,
   const Summary s = summarize(samples);
   table.add_row(timing_cells(frame.name, phase, s));
   const LevelStats stats = level > 0 ? result.levels[level] : LevelStats{};
-  context.csv.add({"phases", frame.name, frame.size_name(), level > 0 ? "level" : phase, level,
+  const std::string csv_phase = level > 0 ? "level" : phase.substr(0, phase.find(':'));
+  context.csv.add({"phases", frame.name, frame.size_name(), csv_phase, level,
                    status_name(result.status), s, level > 0 ? stats.candidates : -1,
                    level > 0 ? stats.windows : -1, 0, ""});
 }
@@ -76,7 +77,8 @@ int run_phases_command(BenchContext& context) {
         add_timing(context, table, frame, "level " + std::to_string(level), level, timed.result,
                    timed.phase_us[level_slot(level)]);
       const double plan_median = summarize(timed.total_us).median;
-      add_timing(context, table, frame, "total", 0, timed.result, timed.total_us);
+      add_timing(context, table, frame, std::string("total: ") + status_name(timed.result.status),
+                 0, timed.result, timed.total_us);
       TimedPlans exhaustive =
           time_exhaustive_plan(frame.view(), context.options.config, exhaustive_settings);
       const Summary e = summarize(exhaustive.total_us);

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "bench_context.hpp"
+#include "frame_embedding.hpp"
 #include "image_file.hpp"
 #include "statistics.hpp"
 #include "text_table.hpp"
@@ -33,6 +34,9 @@ int run_plan_command(BenchContext& context) {
       status = kExitInputError;
       continue;
     }
+    if (context.options.plan_frame_width > 0)
+      frame = embed_centred(frame, context.options.plan_frame_width,
+                            context.options.plan_frame_height);
     TimedPlans timed = time_plan(frame.view(), context.options.config, settings);
     const Summary s = summarize(timed.total_us);
     print_plan_line(context.out, frame.name, s, timed.result);

@@ -59,7 +59,9 @@ TEST_CASE("bad command lines are refused with a one-line reason") {
 TEST_CASE("the worst-case size and the real-time switch are read") {
   BenchOptions o;
   std::string error;
-  REQUIRE(parse({"worst", "--size", "1024x768", "--realtime"}, o, error));
+  REQUIRE(parse({"worst", "--size", "1024x768", "--realtime", "--frame", "640x480"}, o, error));
+  CHECK(o.plan_frame_width == 640);
+  CHECK(o.plan_frame_height == 480);
   CHECK(o.worst_width == 1024);
   CHECK(o.worst_height == 768);
   CHECK(o.realtime);
