@@ -26,6 +26,7 @@ target_compile_definitions(quadgrasp_bench_footprint_linked PRIVATE
 
 # Everything but main(), so bench/tests can test the pieces.
 add_library(quadgrasp_bench_parts STATIC
+  allocation_counter.cpp
   command_line.cpp
   machine.cpp
   statistics.cpp

@@ -13,12 +13,14 @@ namespace {
 constexpr int kDefaultPlanRuns = 10000;
 
 void print_plan_line(std::ostream& out, const std::string& name, const Summary& s,
-                     const PlanResult& result) {
+                     const TimedPlans& timed) {
+  const PlanResult& result = timed.result;
   out << name << " median_us=" << format_number(s.median, 2)
       << " p99_us=" << format_number(s.p99, 2) << " max_us=" << format_number(s.max, 2)
       << " min_us=" << format_number(s.min, 2) << " p99_9_us=" << format_number(s.p999, 2)
       << " runs=" << s.count << " level=" << result.level
-      << " candidates=" << result.candidates << " status=" << status_name(result.status) << '\n';
+      << " candidates=" << result.candidates << " allocations=" << timed.heap_allocations
+      << " status=" << status_name(result.status) << '\n';
 }
 
 }  // namespace
@@ -39,7 +41,7 @@ int run_plan_command(BenchContext& context) {
                             context.options.plan_frame_height);
     TimedPlans timed = time_plan(frame.view(), context.options.config, settings);
     const Summary s = summarize(timed.total_us);
-    print_plan_line(context.out, frame.name, s, timed.result);
+    print_plan_line(context.out, frame.name, s, timed);
     context.csv.add({"plan", frame.name, frame.size_name(), "total", timed.result.level,
                      status_name(timed.result.status), s,
                      static_cast<long long>(timed.result.candidates), -1, 0, ""});

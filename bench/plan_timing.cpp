@@ -2,6 +2,7 @@
 
 #include <thread>
 
+#include "allocation_counter.hpp"
 #include "stopwatch.hpp"
 
 namespace quadgrasp::bench {
@@ -43,6 +44,7 @@ TimedPlans time_plan(const ImageView& image, const PlannerConfig& config,
     breathe_if_due(settings);
     plan(image, config, g_workspace, out.result, observer);
   }
+  const std::uint64_t allocations_before = heap_allocations();
   for (int i = 0; i < settings.runs; ++i) {
     breathe_if_due(settings);
     const BenchClock::time_point start = BenchClock::now();
@@ -52,6 +54,7 @@ TimedPlans time_plan(const ImageView& image, const PlannerConfig& config,
     out.total_us.push_back(microseconds_between(start, end));
     if (settings.phases) keep_phases(recorder, out);
   }
+  out.heap_allocations = heap_allocations() - allocations_before;
   return out;
 }
 
@@ -63,12 +66,14 @@ TimedPlans time_exhaustive_plan(const ImageView& image, const PlannerConfig& con
     breathe_if_due(settings);
     plan_exhaustive(image, config, g_workspace, out.result);
   }
+  const std::uint64_t allocations_before = heap_allocations();
   for (int i = 0; i < settings.runs; ++i) {
     breathe_if_due(settings);
     const BenchClock::time_point start = BenchClock::now();
     plan_exhaustive(image, config, g_workspace, out.result);
     out.total_us.push_back(microseconds_between(start, BenchClock::now()));
   }
+  out.heap_allocations = heap_allocations() - allocations_before;
   return out;
 }
 

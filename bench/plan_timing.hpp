@@ -1,6 +1,7 @@
 #pragma once
 // Runs the planner many times on one frame and keeps every run's duration: warm-up runs first
 // (caches, branch predictors, page faults of the workspace), then the measured runs.
+#include <cstdint>
 #include <vector>
 
 #include "phase_recorder.hpp"
@@ -21,6 +22,7 @@ struct TimedPlans {
   std::vector<double> total_us;                  // one per measured run
   std::vector<double> phase_us[kPhaseSlots];     // per slot, one per run in which it ran
   PlanResult result;                             // of the last run (plans are deterministic)
+  std::uint64_t heap_allocations = 0;            // operator new calls during the measured runs
 };
 
 // The one workspace of the bench program (tens of MB at the default capacity: static storage).

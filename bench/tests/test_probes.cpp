@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "allocation_counter.hpp"
 #include "frame_embedding.hpp"
 #include "image_file.hpp"
 #include "plan_timing.hpp"
@@ -46,6 +47,7 @@ TEST_CASE("the phase recorder times segmentation, boundary image and each level 
   settings.phases = true;
   TimedPlans timed = time_plan(frame.view(), PlannerConfig{}, settings);
   REQUIRE(timed.result.status == Status::Ok);
+  CHECK(timed.heap_allocations == 0);
   CHECK(timed.total_us.size() == 5);
   CHECK(timed.phase_us[kSegmentationSlot].size() == 5);
   CHECK(timed.phase_us[kBoundarySlot].size() == 5);
@@ -58,6 +60,16 @@ TEST_CASE("the phase recorder times segmentation, boundary image and each level 
       if (!slot.empty()) phases += slot[run];
     CHECK(phases <= timed.total_us[run]);
   }
+}
+
+TEST_CASE("the allocation counter counts operator new") {
+  const std::uint64_t before = heap_allocations();
+  // Through a volatile pointer: a new/delete pair the compiler can see through may be elided.
+  int* volatile one = new int(3);
+  delete one;
+  std::vector<int> grown(100);
+  CHECK(heap_allocations() - before == 2);
+  CHECK(grown.size() == 100);
 }
 
 TEST_CASE("the work bound follows the pool, the levels and the gripper") {

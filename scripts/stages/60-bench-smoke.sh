@@ -12,7 +12,7 @@ trap 'rm -rf "$out"' EXIT
   --csv "$out/plan.csv" | tee "$out/plan.txt"
 number='[0-9]+\.[0-9]+'
 for image in hammer-11.pgm horseshoe-11.pgm; do
-  grep -Eq "^$image median_us=$number p99_us=$number max_us=$number min_us=$number p99_9_us=$number runs=50 level=[0-9]+ candidates=[0-9]+ status=[a-z_]+$" \
+  grep -Eq "^$image median_us=$number p99_us=$number max_us=$number min_us=$number p99_9_us=$number runs=50 level=[0-9]+ candidates=[0-9]+ allocations=0 status=[a-z_]+$" \
     "$out/plan.txt" || { echo "no parseable plan line for $image" >&2; exit 1; }
 done
 [ "$(grep -c '^plan,' "$out/plan.csv")" -eq 2 ] || { echo "plan CSV lacks its two rows" >&2; exit 1; }
