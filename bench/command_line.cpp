@@ -39,10 +39,13 @@ bool parse_size(const std::string& text, int& width, int& height) {
 }
 
 bool parse_command(const std::string& word, Command& command) {
-  static const struct { const char* name; Command command; } kCommands[] = {
-      {"all", Command::All},       {"plan", Command::Plan},   {"levels", Command::Levels},
-      {"phases", Command::Phases}, {"worst", Command::Worst}, {"memory", Command::Memory},
-      {"help", Command::Help}};
+  static const struct {
+    const char* name;
+    Command command;
+  } kCommands[] = {{"all", Command::All},       {"plan", Command::Plan},
+                   {"levels", Command::Levels}, {"phases", Command::Phases},
+                   {"worst", Command::Worst},   {"memory", Command::Memory},
+                   {"help", Command::Help}};
   for (const auto& c : kCommands)
     if (word == c.name) {
       command = c.command;
@@ -56,18 +59,30 @@ bool apply_option(const std::string& name, const std::string& value, BenchOption
                   std::string& error) {
   GripperModel& g = o.config.gripper;
   bool ok = true;
-  if (name == "--runs") ok = parse_int(value, 1, 100000000, o.runs);
-  else if (name == "--warmup") ok = parse_int(value, 0, 100000000, o.warmup);
-  else if (name == "--exhaustive-runs") ok = parse_int(value, 1, 100000000, o.exhaustive_runs);
-  else if (name == "--csv") o.csv_path = value;
-  else if (name == "--svg") o.svg_path = value;
-  else if (name == "--data") o.data_dir = value;
-  else if (name == "--size") ok = parse_size(value, o.worst_width, o.worst_height);
-  else if (name == "--frame") ok = parse_size(value, o.plan_frame_width, o.plan_frame_height);
-  else if (name == "--max-opening") ok = parse_pixels(value, g.max_opening_px);
-  else if (name == "--finger-width") ok = parse_pixels(value, g.finger_width_px);
-  else if (name == "--finger-depth") ok = parse_pixels(value, g.finger_depth_px);
-  else if (name == "--clearance") ok = parse_pixels(value, g.clearance_px);
+  if (name == "--runs")
+    ok = parse_int(value, 1, 100000000, o.runs);
+  else if (name == "--warmup")
+    ok = parse_int(value, 0, 100000000, o.warmup);
+  else if (name == "--exhaustive-runs")
+    ok = parse_int(value, 1, 100000000, o.exhaustive_runs);
+  else if (name == "--csv")
+    o.csv_path = value;
+  else if (name == "--svg")
+    o.svg_path = value;
+  else if (name == "--data")
+    o.data_dir = value;
+  else if (name == "--size")
+    ok = parse_size(value, o.worst_width, o.worst_height);
+  else if (name == "--frame")
+    ok = parse_size(value, o.plan_frame_width, o.plan_frame_height);
+  else if (name == "--max-opening")
+    ok = parse_pixels(value, g.max_opening_px);
+  else if (name == "--finger-width")
+    ok = parse_pixels(value, g.finger_width_px);
+  else if (name == "--finger-depth")
+    ok = parse_pixels(value, g.finger_depth_px);
+  else if (name == "--clearance")
+    ok = parse_pixels(value, g.clearance_px);
   else {
     error = "unknown option '" + name + "' (see --help)";
     return false;

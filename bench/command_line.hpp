@@ -21,12 +21,12 @@ struct BenchOptions {
   int warmup = 100;
   int exhaustive_runs = 20;
   std::string csv_path;
-  std::string svg_path;             // levels: written only when asked
-  std::string data_dir;             // the bundled silhouettes
+  std::string svg_path;  // levels: written only when asked
+  std::string data_dir;  // the bundled silhouettes
   int worst_width = 640, worst_height = 480;
   int plan_frame_width = 0, plan_frame_height = 0;  // plan --frame: embed each image, 0 = as is
-  bool realtime = false;            // SCHED_FIFO and locked memory while measuring
-  PlannerConfig config;             // gripper options applied
+  bool realtime = false;                            // SCHED_FIFO and locked memory while measuring
+  PlannerConfig config;                             // gripper options applied
 };
 
 // Fills `options`; false with a one-line `error` on a bad command line.

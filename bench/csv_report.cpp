@@ -25,8 +25,8 @@ bool CsvReport::open(const std::string& path, std::string& error) {
 
 void CsvReport::add(const CsvRow& row) {
   if (!file_.is_open()) return;
-  file_ << csv_field(row.table) << ',' << csv_field(row.input) << ',' << csv_field(row.frame)
-        << ',' << csv_field(row.phase) << ',' << row.level << ',' << csv_field(row.status) << ',';
+  file_ << csv_field(row.table) << ',' << csv_field(row.input) << ',' << csv_field(row.frame) << ','
+        << csv_field(row.phase) << ',' << row.level << ',' << csv_field(row.status) << ',';
   file_ << std::setprecision(9);
   if (row.time_us.count > 0)
     file_ << row.time_us.count << ',' << row.time_us.min << ',' << row.time_us.median << ','

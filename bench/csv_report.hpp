@@ -9,16 +9,16 @@
 namespace quadgrasp::bench {
 
 struct CsvRow {
-  std::string table;   // plan, levels, phases, exhaustive, worst, bound, memory, machine
-  std::string input;   // frame name, or what the row is about
-  std::string frame;   // WxH
-  std::string phase;   // total, segmentation, boundary, level, exhaustive, a member name...
+  std::string table;  // plan, levels, phases, exhaustive, worst, bound, memory, machine
+  std::string input;  // frame name, or what the row is about
+  std::string frame;  // WxH
+  std::string phase;  // total, segmentation, boundary, level, exhaustive, a member name...
   int level = 0;
   std::string status;
-  Summary time_us;     // empty for rows that are not timings
+  Summary time_us;  // empty for rows that are not timings
   long long candidates = -1;
   long long windows = -1;
-  double value = 0;    // a non-timing figure (bytes, ratio, bound), with its unit
+  double value = 0;  // a non-timing figure (bytes, ratio, bound), with its unit
   std::string unit;
 };
 

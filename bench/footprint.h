@@ -16,8 +16,8 @@ struct QuadgraspFootprint {
   int max_height;
   size_t node_capacity;
   size_t candidate_capacity;
-  size_t workspace_bytes;     // sizeof(Workspace)
-  size_t plan_result_bytes;   // sizeof(PlanResult)
+  size_t workspace_bytes;    // sizeof(Workspace)
+  size_t plan_result_bytes;  // sizeof(PlanResult)
   const char* member_names[QUADGRASP_FOOTPRINT_MEMBERS];
   size_t member_bytes[QUADGRASP_FOOTPRINT_MEMBERS];
   int member_count;

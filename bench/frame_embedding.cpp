@@ -16,18 +16,17 @@ const std::vector<FrameSize>& standard_frame_sizes() {
 
 GreyFrame embed_centred(const GreyFrame& part, int width, int height) {
   const std::string stem = part.name.substr(0, part.name.rfind(".pgm"));
-  GreyFrame frame(stem + "@" + std::to_string(width) + "x" + std::to_string(height), width,
-                  height, part.pixels.empty() ? 0 : part.pixels.front());
-  const double fit = std::min({1.0, double(width - 2 * kMargin) / part.width,
-                               double(height - 2 * kMargin) / part.height});
+  GreyFrame frame(stem + "@" + std::to_string(width) + "x" + std::to_string(height), width, height,
+                  part.pixels.empty() ? 0 : part.pixels.front());
+  const double fit = std::min(
+      {1.0, double(width - 2 * kMargin) / part.width, double(height - 2 * kMargin) / part.height});
   const int w = std::max(1, static_cast<int>(part.width * fit));
   const int h = std::max(1, static_cast<int>(part.height * fit));
   const int x0 = (width - w) / 2, y0 = (height - h) / 2;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      frame.at(x0 + x, y0 + y) =
-          part.at(std::min(part.width - 1, static_cast<int>(x / fit)),
-                  std::min(part.height - 1, static_cast<int>(y / fit)));
+      frame.at(x0 + x, y0 + y) = part.at(std::min(part.width - 1, static_cast<int>(x / fit)),
+                                         std::min(part.height - 1, static_cast<int>(y / fit)));
   return frame;
 }
 

@@ -16,7 +16,9 @@ struct GreyFrame {
 
   GreyFrame() = default;
   GreyFrame(std::string frame_name, int w, int h, std::uint8_t fill = 0)
-      : name(std::move(frame_name)), width(w), height(h),
+      : name(std::move(frame_name)),
+        width(w),
+        height(h),
         pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), fill) {}
 
   std::uint8_t& at(int x, int y) { return pixels[static_cast<std::size_t>(y) * width + x]; }

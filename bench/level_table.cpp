@@ -19,8 +19,8 @@ constexpr int kLevelsShown = 7;
 struct LevelFigures {
   int level = 0;
   LevelStats stats;
-  Summary to_level_us;   // the whole plan down to this level
-  Summary level_us;      // this level's own expansion and evaluation
+  Summary to_level_us;  // the whole plan down to this level
+  Summary level_us;     // this level's own expansion and evaluation
   Status status = Status::NoGrasp;
   int reached = 0;
 };
@@ -41,11 +41,14 @@ LevelFigures measure_level(const GreyFrame& frame, const BenchContext& context, 
 }
 
 std::vector<std::string> table_row(const LevelFigures& f) {
-  std::vector<std::string> row = {
-      std::to_string(f.level), std::to_string(f.stats.candidates), std::to_string(f.stats.windows),
-      format_number(f.to_level_us.min, 1), format_number(f.to_level_us.median, 1),
-      format_number(f.to_level_us.p99, 1), format_number(f.to_level_us.max, 1),
-      f.level_us.count ? format_number(f.level_us.median, 1) : "-"};
+  std::vector<std::string> row = {std::to_string(f.level),
+                                  std::to_string(f.stats.candidates),
+                                  std::to_string(f.stats.windows),
+                                  format_number(f.to_level_us.min, 1),
+                                  format_number(f.to_level_us.median, 1),
+                                  format_number(f.to_level_us.p99, 1),
+                                  format_number(f.to_level_us.max, 1),
+                                  f.level_us.count ? format_number(f.level_us.median, 1) : "-"};
   if (f.level <= kPaperLevels) {
     const PaperLevel& paper = kPaperTableI[f.level - 1];
     row.push_back(std::to_string(paper.points));
@@ -60,7 +63,9 @@ std::vector<std::string> table_row(const LevelFigures& f) {
 
 LogPlot level_plot(const std::vector<LevelFigures>& figures, const std::string& input) {
   LogPlot plot{"Time against level of expansion (paper's Fig. 12) - " + input,
-               "level of expansion", "seconds (log scale)", {}};
+               "level of expansion",
+               "seconds (log scale)",
+               {}};
   PlotSeries exponential{"paper: ideal exponential", "#999999", true, {}, {}};
   PlotSeries paper{"paper: measured (Table I)", "#d62728", false, {}, {}};
   PlotSeries ours{"quadgrasp: median", "#1f77b4", false, {}, {}};
@@ -89,8 +94,8 @@ int run_levels_command(BenchContext& context) {
   if (context.silhouettes.empty()) return kExitInputError;
   const GreyFrame frame = embed_centred(context.silhouettes.front(), 640, 480);
   context.out << "\n== Per level (paper's Table I): " << frame.name
-              << ", levels forced, no early stopping, " << context.timing(kDefaultLevelRuns, true).runs
-              << " runs each\n"
+              << ", levels forced, no early stopping, "
+              << context.timing(kDefaultLevelRuns, true).runs << " runs each\n"
               << "   time to L = the whole plan down to level L; level L = that level alone (us)\n";
   TextTable table({"level", "points", "windows", "min_us", "median_us", "p99_us", "max_us",
                    "level_us", "paper_pts", "paper_s", "speed-up", "status"});
@@ -104,7 +109,8 @@ int run_levels_command(BenchContext& context) {
                      level <= kPaperLevels ? kPaperTableI[level - 1].seconds : 0.0,
                      level <= kPaperLevels ? "paper_s" : ""});
     context.csv.add({"levels", frame.name, frame.size_name(), "level_alone", level,
-                     status_name(f.status), f.level_us, f.stats.candidates, f.stats.windows, 0, ""});
+                     status_name(f.status), f.level_us, f.stats.candidates, f.stats.windows, 0,
+                     ""});
   }
   table.print(context.out);
   if (context.options.svg_path.empty()) return kExitOk;

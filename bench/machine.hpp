@@ -6,7 +6,7 @@
 namespace quadgrasp::bench {
 
 struct MachineDescription {
-  std::string cpu_model;   // /proc/cpuinfo "model name" (or "unknown")
+  std::string cpu_model;  // /proc/cpuinfo "model name" (or "unknown")
   int online_cpus = 0;
   std::string compiler;    // e.g. "GCC 12.2.0"
   std::string build_type;  // CMake build type the bench was built with

@@ -12,10 +12,11 @@ namespace {
 
 void print_machine(std::ostream& out, const MachineDescription& m, const BenchOptions& o) {
   out << "quadgrasp-bench: cpu \"" << m.cpu_model << "\" (" << m.online_cpus << " online), "
-      << m.pinning << ", " << m.scheduling << ", " << m.compiler << ", " << m.build_type << " build, core capacity "
-      << m.capacity << ", gripper opening " << o.config.gripper.max_opening_px << " px, fingers "
-      << o.config.gripper.finger_width_px << "x" << o.config.gripper.finger_depth_px
-      << " px, clearance " << o.config.gripper.clearance_px << " px\n";
+      << m.pinning << ", " << m.scheduling << ", " << m.compiler << ", " << m.build_type
+      << " build, core capacity " << m.capacity << ", gripper opening "
+      << o.config.gripper.max_opening_px << " px, fingers " << o.config.gripper.finger_width_px
+      << "x" << o.config.gripper.finger_depth_px << " px, clearance "
+      << o.config.gripper.clearance_px << " px\n";
 }
 
 bool load_silhouettes(BenchContext& context) {
@@ -36,15 +37,20 @@ int run(BenchContext& context) {
   if (command == Command::Plan) return run_plan_command(context);
   if (!load_silhouettes(context)) return kExitInputError;
   switch (command) {
-    case Command::Levels: return run_levels_command(context);
-    case Command::Phases: return run_phases_command(context);
-    case Command::Worst: return run_worst_command(context);
-    case Command::Memory: return run_memory_command(context);
-    default: break;
+    case Command::Levels:
+      return run_levels_command(context);
+    case Command::Phases:
+      return run_phases_command(context);
+    case Command::Worst:
+      return run_worst_command(context);
+    case Command::Memory:
+      return run_memory_command(context);
+    default:
+      break;
   }
   int status = kExitOk;
-  for (auto* table : {run_levels_command, run_phases_command, run_worst_command,
-                      run_memory_command}) {
+  for (auto* table :
+       {run_levels_command, run_phases_command, run_worst_command, run_memory_command}) {
     const int s = table(context);
     if (s != kExitOk) status = s;
   }
@@ -73,8 +79,17 @@ int main(int argc, char** argv) {
   const MachineDescription machine =
       describe_machine(pinning, options.realtime ? enter_realtime() : "SCHED_OTHER");
   print_machine(std::cout, machine, options);
-  csv.add({"machine", machine.cpu_model, machine.capacity, machine.compiler, 0, machine.build_type,
-           {}, -1, -1, double(machine.online_cpus), machine.pinning});
+  csv.add({"machine",
+           machine.cpu_model,
+           machine.capacity,
+           machine.compiler,
+           0,
+           machine.build_type,
+           {},
+           -1,
+           -1,
+           double(machine.online_cpus),
+           machine.pinning});
   BenchContext context{options, csv, std::cout, {}};
   return run(context);
 }

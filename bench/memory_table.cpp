@@ -33,8 +33,17 @@ void print_footprints(BenchContext& context) {
     std::vector<std::string> row = {footprints[0]->member_names[m]};
     for (const auto* f : footprints) {
       row.push_back(kib(f->member_bytes[m]));
-      context.csv.add({"memory", f->member_names[m], capacity_name(*f), "static", 0, "", {}, -1,
-                       -1, double(f->member_bytes[m]), "bytes"});
+      context.csv.add({"memory",
+                       f->member_names[m],
+                       capacity_name(*f),
+                       "static",
+                       0,
+                       "",
+                       {},
+                       -1,
+                       -1,
+                       double(f->member_bytes[m]),
+                       "bytes"});
     }
     table.add_row(row);
   }
@@ -42,8 +51,17 @@ void print_footprints(BenchContext& context) {
   for (const auto* f : footprints) {
     total.push_back(kib(f->workspace_bytes));
     result.push_back(kib(f->plan_result_bytes));
-    context.csv.add({"memory", "Workspace", capacity_name(*f), "static", 0, "", {}, -1, -1,
-                     double(f->workspace_bytes), "bytes"});
+    context.csv.add({"memory",
+                     "Workspace",
+                     capacity_name(*f),
+                     "static",
+                     0,
+                     "",
+                     {},
+                     -1,
+                     -1,
+                     double(f->workspace_bytes),
+                     "bytes"});
   }
   table.add_row(total);
   table.add_row(result);
@@ -88,8 +106,17 @@ int print_stack(BenchContext& context) {
       return kExitInputError;
     }
     table.add_row({input.name, std::to_string(quad.peak_bytes), std::to_string(full.peak_bytes)});
-    context.csv.add({"memory", input.name, input.frame.size_name(), "peak_stack", 0, "", {}, -1,
-                     -1, double(quad.peak_bytes), "bytes"});
+    context.csv.add({"memory",
+                     input.name,
+                     input.frame.size_name(),
+                     "peak_stack",
+                     0,
+                     "",
+                     {},
+                     -1,
+                     -1,
+                     double(quad.peak_bytes),
+                     "bytes"});
     if (std::max(quad.peak_bytes, full.peak_bytes) > worst) {
       worst = std::max(quad.peak_bytes, full.peak_bytes);
       worst_input = input.name;

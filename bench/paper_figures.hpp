@@ -6,8 +6,8 @@ namespace quadgrasp::bench {
 
 struct PaperLevel {
   int level;
-  int points;        // candidate points examined in that level
-  double seconds;    // average execution time
+  int points;      // candidate points examined in that level
+  double seconds;  // average execution time
 };
 
 constexpr PaperLevel kPaperTableI[] = {

@@ -14,8 +14,13 @@ constexpr int kDefaultPhaseRuns = 1000;
 
 std::vector<std::string> timing_cells(const std::string& input, const std::string& phase,
                                       const Summary& s) {
-  return {input, phase, std::to_string(s.count), format_number(s.min, 1),
-          format_number(s.median, 1), format_number(s.p99, 1), format_number(s.p999, 1),
+  return {input,
+          phase,
+          std::to_string(s.count),
+          format_number(s.min, 1),
+          format_number(s.median, 1),
+          format_number(s.p99, 1),
+          format_number(s.p999, 1),
           format_number(s.max, 1)};
 }
 
@@ -45,12 +50,14 @@ std::vector<std::string> comparison_row(const Comparison& c) {
           format_number(c.plan_median_us, 1),
           format_number(c.exhaustive_median_us, 1),
           format_number(c.exhaustive_median_us / c.plan_median_us, 1) + "x",
-          c.plan.status == Status::Ok ? format_number(c.plan.grasp.cost, 3) : status_name(c.plan.status),
+          c.plan.status == Status::Ok ? format_number(c.plan.grasp.cost, 3)
+                                      : status_name(c.plan.status),
           c.exhaustive.status == Status::Ok ? format_number(c.exhaustive.grasp.cost, 3)
                                             : status_name(c.exhaustive.status),
           both ? format_number(c.plan.grasp.cost - c.exhaustive.grasp.cost, 3) : "-",
           both && c.exhaustive.grasp.cost > 0
-              ? format_number(c.plan.grasp.cost / c.exhaustive.grasp.cost, 2) : "-"};
+              ? format_number(c.plan.grasp.cost / c.exhaustive.grasp.cost, 2)
+              : "-"};
 }
 
 }  // namespace
@@ -97,8 +104,8 @@ int run_phases_command(BenchContext& context) {
                  "minimum (1 = optimal);\n"
               << "   cost_gap = quadtree cost - global minimum (the acceptance bound is "
               << format_number(context.options.config.acceptance_bound, 2) << ")\n";
-  TextTable table({"input", "plan_us", "exhaustive_us", "time_ratio", "plan_cost",
-                   "optimal_cost", "cost_gap", "cost_ratio"});
+  TextTable table({"input", "plan_us", "exhaustive_us", "time_ratio", "plan_cost", "optimal_cost",
+                   "cost_gap", "cost_ratio"});
   for (const Comparison& c : comparisons) table.add_row(comparison_row(c));
   table.print(context.out);
   return kExitOk;

@@ -18,9 +18,9 @@ void print_plan_line(std::ostream& out, const std::string& name, const Summary& 
   out << name << " median_us=" << format_number(s.median, 2)
       << " p99_us=" << format_number(s.p99, 2) << " max_us=" << format_number(s.max, 2)
       << " min_us=" << format_number(s.min, 2) << " p99_9_us=" << format_number(s.p999, 2)
-      << " runs=" << s.count << " level=" << result.level
-      << " candidates=" << result.candidates << " allocations=" << timed.heap_allocations
-      << " status=" << status_name(result.status) << '\n';
+      << " runs=" << s.count << " level=" << result.level << " candidates=" << result.candidates
+      << " allocations=" << timed.heap_allocations << " status=" << status_name(result.status)
+      << '\n';
 }
 
 }  // namespace
@@ -37,8 +37,8 @@ int run_plan_command(BenchContext& context) {
       continue;
     }
     if (context.options.plan_frame_width > 0)
-      frame = embed_centred(frame, context.options.plan_frame_width,
-                            context.options.plan_frame_height);
+      frame =
+          embed_centred(frame, context.options.plan_frame_width, context.options.plan_frame_height);
     TimedPlans timed = time_plan(frame.view(), context.options.config, settings);
     const Summary s = summarize(timed.total_us);
     print_plan_line(context.out, frame.name, s, timed);

@@ -19,10 +19,10 @@ struct TimingSettings {
 };
 
 struct TimedPlans {
-  std::vector<double> total_us;                  // one per measured run
-  std::vector<double> phase_us[kPhaseSlots];     // per slot, one per run in which it ran
-  PlanResult result;                             // of the last run (plans are deterministic)
-  std::uint64_t heap_allocations = 0;            // operator new calls during the measured runs
+  std::vector<double> total_us;               // one per measured run
+  std::vector<double> phase_us[kPhaseSlots];  // per slot, one per run in which it ran
+  PlanResult result;                          // of the last run (plans are deterministic)
+  std::uint64_t heap_allocations = 0;         // operator new calls during the measured runs
 };
 
 // The one workspace of the bench program (tens of MB at the default capacity: static storage).

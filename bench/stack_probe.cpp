@@ -30,7 +30,8 @@ std::size_t painted_use(const std::function<void()>& call, std::size_t bytes, st
   pthread_t thread;
   int failure = pthread_attr_setstack(&attributes, stack, bytes);
   if (failure == 0)
-    failure = pthread_create(&thread, &attributes, run_call, const_cast<std::function<void()>*>(&call));
+    failure =
+        pthread_create(&thread, &attributes, run_call, const_cast<std::function<void()>*>(&call));
   pthread_attr_destroy(&attributes);
   std::size_t used = 0;
   if (failure != 0) {

@@ -10,7 +10,7 @@ namespace quadgrasp::bench {
 
 struct StackMeasurement {
   bool ok = false;
-  std::size_t peak_bytes = 0;   // of `call` alone
+  std::size_t peak_bytes = 0;  // of `call` alone
   std::string error;
 };
 

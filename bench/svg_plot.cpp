@@ -15,11 +15,16 @@ constexpr double kLeft = 80, kRight = 220, kTop = 40, kBottom = 60;
 std::string escape_xml(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -75,8 +80,8 @@ void draw_grid(std::ostringstream& svg, const Axes& a, const LogPlot& plot) {
         << "<text x='" << number(a.px(x)) << "' y='" << bottom + 18
         << "' text-anchor='middle' font-size='12'>" << static_cast<int>(x) << "</text>\n";
   }
-  svg << "<rect x='" << kLeft << "' y='" << kTop << "' width='" << right - kLeft
-      << "' height='" << bottom - kTop << "' fill='none' stroke='#333'/>\n"
+  svg << "<rect x='" << kLeft << "' y='" << kTop << "' width='" << right - kLeft << "' height='"
+      << bottom - kTop << "' fill='none' stroke='#333'/>\n"
       << "<text x='" << (kLeft + right) / 2 << "' y='" << kHeight - 16
       << "' text-anchor='middle' font-size='13'>" << escape_xml(plot.x_label) << "</text>\n"
       << "<text transform='translate(20," << (kTop + bottom) / 2
@@ -100,8 +105,8 @@ void draw_series(std::ostringstream& svg, const Axes& a, const PlotSeries& s, in
   svg << "<line x1='" << lx << "' y1='" << ly << "' x2='" << lx + 24 << "' y2='" << ly
       << "' stroke-width='2' stroke='" << escape_xml(s.colour) << "'"
       << (s.dashed ? " stroke-dasharray='6,4'" : "") << "/>\n"
-      << "<text x='" << lx + 30 << "' y='" << ly + 4 << "' font-size='12'>"
-      << escape_xml(s.label) << "</text>\n";
+      << "<text x='" << lx + 30 << "' y='" << ly + 4 << "' font-size='12'>" << escape_xml(s.label)
+      << "</text>\n";
 }
 
 }  // namespace

@@ -8,9 +8,9 @@ namespace quadgrasp::bench {
 
 struct PlotSeries {
   std::string label;
-  std::string colour;               // any SVG colour, e.g. "#1f77b4"
+  std::string colour;  // any SVG colour, e.g. "#1f77b4"
   bool dashed = false;
-  std::vector<double> x, y;         // y > 0 (log scale); other points are skipped
+  std::vector<double> x, y;  // y > 0 (log scale); other points are skipped
 };
 
 struct LogPlot {

@@ -21,7 +21,9 @@ WorkBound work_bound(const PlannerConfig& config, std::uint64_t frame_pixels) {
   // Level L holds at most 4^(L-1) windows, each with boundary, and the pool caps their sum.
   std::uint64_t windows = 0, per_level = 1, checks = 0;
   for (int level = 1; level <= b.levels; ++level, per_level *= 4) {
-    const std::uint64_t here = std::min(per_level, std::min<std::uint64_t>(frame_pixels, kMaxNodes - std::min<std::uint64_t>(windows, kMaxNodes)));
+    const std::uint64_t here = std::min(
+        per_level, std::min<std::uint64_t>(
+                       frame_pixels, kMaxNodes - std::min<std::uint64_t>(windows, kMaxNodes)));
     windows += here;
     checks += std::min<std::uint64_t>(here * kCoreContactsPerWindow, kMaxCandidatesPerLevel);
   }

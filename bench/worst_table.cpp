@@ -36,9 +36,12 @@ std::vector<std::string> phase_shares(TimedPlans& timed, double total_median) {
       worst_level = level;
     }
   }
+  if (worst_level == 0 || total_median <= 0)
+    return {share(timed.phase_us[kSegmentationSlot]), share(timed.phase_us[kBoundarySlot]), "-",
+            "-"};
   return {share(timed.phase_us[kSegmentationSlot]), share(timed.phase_us[kBoundarySlot]),
-          total_median > 0 && worst_level > 0 ? format_number(100.0 * search / total_median, 0) + "%" : "-",
-          worst_level > 0 ? std::to_string(worst_level) + ": " + format_number(worst_level_us, 0) + " us" : "-"};
+          format_number(100.0 * search / total_median, 0) + "%",
+          std::to_string(worst_level) + ": " + format_number(worst_level_us, 0) + " us"};
 }
 
 std::uint64_t total_acceptable(const PlanResult& r) {
@@ -75,8 +78,7 @@ void print_collision_shares(BenchContext& context, const std::vector<CollisionSh
   for (const CollisionShare& c : shares) {
     const double checks = c.plan_median - c.unchecked_median;
     table.add_row({c.input, format_number(c.plan_median, 1), format_number(c.unchecked_median, 1),
-                   format_number(checks, 1),
-                   format_number(100.0 * checks / c.plan_median, 0) + "%",
+                   format_number(checks, 1), format_number(100.0 * checks / c.plan_median, 0) + "%",
                    std::to_string(c.acceptable),
                    c.acceptable ? format_number(checks / double(c.acceptable), 2) : "-"});
     context.csv.add({"worst", c.input, "", "collision_checks", 0, "", {}, -1, -1, checks, "us"});
@@ -117,11 +119,12 @@ void print_bound(BenchContext& context, const WorkBound& b, const MeasuredWork& 
               << " frame (from config.hpp capacities, the gripper and the core's sampling steps)\n";
   TextTable table({"quantity", "bound", "measured max"});
   table.add_row({"levels searched", std::to_string(b.levels), std::to_string(m.levels)});
-  table.add_row({"quadtree windows (pool " + count(kMaxNodes) + ")", count(b.windows), count(m.windows)});
+  table.add_row(
+      {"quadtree windows (pool " + count(kMaxNodes) + ")", count(b.windows), count(m.windows)});
   table.add_row({"first contacts examined", count(b.candidates), count(m.candidates)});
   table.add_row({"march steps per contact", count(b.steps_per_candidate), "-"});
   table.add_row({"march steps", count(b.march_steps()), "-"});
-  table.add_row({"collision checks (" + count(kMaxCandidatesPerLevel) + "/level)",
+  table.add_row({"checks: contacts within the bound (" + count(kMaxCandidatesPerLevel) + "/level)",
                  count(b.collision_checks), count(m.checks)});
   table.add_row({"pixels per check (segment + fingers)", count(b.samples_per_check), "-"});
   table.add_row({"collision pixels", count(b.collision_samples()), "-"});
@@ -136,9 +139,19 @@ void print_bound(BenchContext& context, const WorkBound& b, const MeasuredWork& 
                 << " ms.\n";
   context.out << "Measured maximum plan time: " << format_number(m.max_us, 1) << " us ("
               << m.max_input << ")\n";
-  context.csv.add({"bound", "contacts", frame, "bound", 0, "", {}, static_cast<long long>(b.candidates),
-                   static_cast<long long>(b.windows), double(m.candidates), "measured_candidates"});
-  context.csv.add({"bound", "max_plan", frame, "measured", 0, m.max_input, {}, -1, -1, m.max_us, "us"});
+  context.csv.add({"bound",
+                   "contacts",
+                   frame,
+                   "bound",
+                   0,
+                   "",
+                   {},
+                   static_cast<long long>(b.candidates),
+                   static_cast<long long>(b.windows),
+                   double(m.candidates),
+                   "measured_candidates"});
+  context.csv.add(
+      {"bound", "max_plan", frame, "measured", 0, m.max_input, {}, -1, -1, m.max_us, "us"});
 }
 
 }  // namespace
@@ -151,8 +164,8 @@ int run_worst_command(BenchContext& context) {
   const TimingSettings settings = context.timing(kDefaultWorstRuns, true);
   context.out << "\n== Worst-case inputs, " << w << "x" << h << ", " << settings.runs
               << " runs each (us)\n";
-  TextTable table({"input", "status", "level", "points", "median", "p99", "p99.9", "max",
-                   "segm", "bound", "search", "costliest level"});
+  TextTable table({"input", "status", "level", "points", "median", "p99", "p99.9", "max", "segm",
+                   "bound", "search", "costliest level"});
   TextTable stresses({"input", "what it stresses"});
   MeasuredWork measured;
   std::vector<CollisionShare> shares;
@@ -160,10 +173,10 @@ int run_worst_command(BenchContext& context) {
     TimedPlans timed = time_plan(input.frame.view(), context.options.config, settings);
     const Summary s = summarize(timed.total_us);
     const PlanResult& r = timed.result;
-    std::vector<std::string> row = {input.frame.name, status_name(r.status), std::to_string(r.level),
-                                    std::to_string(r.candidates), format_number(s.median, 1),
-                                    format_number(s.p99, 1), format_number(s.p999, 1),
-                                    format_number(s.max, 1)};
+    std::vector<std::string> row = {input.frame.name,           status_name(r.status),
+                                    std::to_string(r.level),    std::to_string(r.candidates),
+                                    format_number(s.median, 1), format_number(s.p99, 1),
+                                    format_number(s.p999, 1),   format_number(s.max, 1)};
     for (std::string& cell : phase_shares(timed, s.median)) row.push_back(std::move(cell));
     table.add_row(std::move(row));
     stresses.add_row({input.frame.name, input.stress});

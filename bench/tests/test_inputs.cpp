@@ -1,7 +1,6 @@
 // The bench's inputs do what docs/bench.md says they do to the planner.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 
 #include "frame_embedding.hpp"
 #include "image_file.hpp"
@@ -13,7 +12,8 @@ using namespace quadgrasp::bench;
 
 namespace {
 
-const WorstCaseInput& find_input(const std::vector<WorstCaseInput>& inputs, const std::string& name) {
+const WorstCaseInput& find_input(const std::vector<WorstCaseInput>& inputs,
+                                 const std::string& name) {
   const auto it = std::find_if(inputs.begin(), inputs.end(),
                                [&](const WorstCaseInput& w) { return w.frame.name == name; });
   REQUIRE(it != inputs.end());

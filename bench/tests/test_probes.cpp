@@ -1,7 +1,6 @@
 // The bench's measuring instruments: the stack probe, the phase recorder and the work bound.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 
 #include "allocation_counter.hpp"
 #include "frame_embedding.hpp"

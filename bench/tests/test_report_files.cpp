@@ -1,6 +1,5 @@
 // The files the bench reads and writes: PGM frames in, CSV and SVG out.
 #include <catch2/catch.hpp>
-
 #include <cstdio>
 #include <fstream>
 #include <sstream>
