@@ -1,8 +1,10 @@
-# The per-capacity footprint units share one program only because they define no core symbol:
-# any quadgrasp:: symbol (an inline function or template instantiated from a core header) would
-# be merged across capacities by the linker. Fails if one appears. Args: NM, OBJECTS (;-list).
+# The per-capacity footprint units share one program only because they define no external core
+# symbol: an external quadgrasp:: symbol (an inline function or template instantiated from a
+# core header) would be merged across capacities by the linker. Internal constants (Debug
+# builds keep config.hpp's constexpr values as local symbols) are harmless. Fails if one
+# appears. Args: NM, OBJECTS (;-separated).
 foreach(object ${OBJECTS})
-  execute_process(COMMAND ${NM} -C --defined-only ${object} OUTPUT_VARIABLE symbols
+  execute_process(COMMAND ${NM} -C --defined-only --extern-only ${object} OUTPUT_VARIABLE symbols
                   RESULT_VARIABLE status)
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "nm failed on ${object}")
