@@ -7,16 +7,6 @@
 
 namespace quadgrasp::bench {
 
-// Constants of the core's algorithm that its headers do not export; they are copied here from
-// core/src (planner.cpp, opposite_contact_search.cpp, finger_collision.cpp) and must follow
-// them if they change.
-constexpr int kCoreContactsPerWindow = 32;   // midline contacts kept per window
-constexpr double kCoreMarchStepPx = 0.5;     // opposite-contact march
-constexpr double kCoreOutlineStepPx = 0.25;  // back-march to the outline
-constexpr double kCoreOutlineReachPx = 3.0;
-constexpr double kCoreFingerMarginPx = 0.25;  // finger rectangle grown by this, each side
-constexpr int kCoreBisectionSteps = 6;        // crossing refinement per march
-
 struct WorkBound {
   int levels = 0;                // config.max_level
   std::uint64_t windows = 0;     // quadtree windows over all levels

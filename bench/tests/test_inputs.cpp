@@ -63,7 +63,8 @@ TEST_CASE("the part wider than the opening is searched to the last level and fai
   CHECK(r.status != Status::Ok);
   CHECK(r.candidates > 0);
   CHECK(r.rejected.too_wide == r.candidates);
-  CHECK((r.level == PlannerConfig{}.max_level || r.status == Status::PoolFull));
+  CHECK((r.level == PlannerConfig{}.max_level || r.status == Status::PoolFull ||
+         r.status == Status::BudgetSpent));
 }
 
 TEST_CASE("the checkerboard's holes are filled into one block") {

@@ -7,6 +7,7 @@
 #include "image_file.hpp"
 #include "plan_timing.hpp"
 #include "stack_probe.hpp"
+#include "quadgrasp/search_limits.hpp"
 #include "work_bound.hpp"
 
 using namespace quadgrasp;
@@ -77,8 +78,12 @@ TEST_CASE("the work bound follows the pool, the levels and the gripper") {
   CHECK(b.collision_checks <= b.candidates);
   // 1 + 4 + ... + 4^9 windows exceed the pool: the pool is the limit.
   CHECK(b.windows == kMaxNodes);
-  // Each pixel is tried once: on a 640x480 frame the pixels, not the windows, are the limit.
-  CHECK(b.candidates == std::min<std::uint64_t>(kMaxNodes * kCoreContactsPerWindow, 640 * 480));
+  // Each pixel is tried once, and no more than the work budget.
+  CHECK(b.candidates == config.max_first_contacts);
+  PlannerConfig unbudgeted = config;
+  unbudgeted.max_first_contacts = 0xffffffffu;
+  CHECK(work_bound(unbudgeted, 640 * 480).candidates ==
+        std::min<std::uint64_t>(kMaxNodes * kContactsPerWindow, 640 * 480));
   config.max_level = 3;
   CHECK(work_bound(config, 640 * 480).windows == 1 + 4 + 16);
   PlannerConfig wide;
@@ -86,6 +91,6 @@ TEST_CASE("the work bound follows the pool, the levels and the gripper") {
   const WorkBound w = work_bound(wide, 640 * 480);
   // Two marches per contact, each twice as long.
   CHECK(w.steps_per_candidate - b.steps_per_candidate ==
-        2 * static_cast<std::uint64_t>(config.gripper.max_opening_px / kCoreMarchStepPx));
+        2 * static_cast<std::uint64_t>(config.gripper.max_opening_px / kMarchStepPx));
   CHECK(w.samples_per_check > b.samples_per_check);
 }

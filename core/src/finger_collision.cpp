@@ -2,12 +2,11 @@
 
 #include <cmath>
 
+#include "quadgrasp/search_limits.hpp"
 #include "quadgrasp/segmentation.hpp"
 
 namespace quadgrasp {
 namespace {
-
-constexpr float kPixelMargin = 0.25f;  // px the region grows by, for partly covered pixels
 
 // A rectangle as two slabs: |(p - centre) . axis| <= half_extent, for both axes.
 struct Slab {
@@ -49,12 +48,12 @@ int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
 int finger_hits(const ImageView& mask, Point2f contact, Point2f outward,
                 const PlannerConfig& config, int stop_after) {
   const GripperModel& g = config.gripper;
-  const float near = config.contact_band_px - kPixelMargin;
-  const float far = g.finger_depth_px + g.clearance_px + kPixelMargin;
+  const float near = config.contact_band_px - kFingerMarginPx;
+  const float far = g.finger_depth_px + g.clearance_px + kFingerMarginPx;
   const Point2f sideways{-outward.y, outward.x};
   const Point2f centre = contact + (0.5f * (near + far)) * outward;
   const Slab along{outward, dot(centre, outward), 0.5f * (far - near)};
-  const Slab across{sideways, dot(centre, sideways), 0.5f * g.finger_width_px + kPixelMargin};
+  const Slab across{sideways, dot(centre, sideways), 0.5f * g.finger_width_px + kFingerMarginPx};
   const float reach = 0.5f * (far - near) * std::fabs(outward.y) +
                       across.half_extent * std::fabs(sideways.y);
   int hits = 0;

@@ -3,13 +3,12 @@
 #include <cmath>
 
 #include "quadgrasp/deterministic_math.hpp"
+#include "quadgrasp/search_limits.hpp"
 
 namespace quadgrasp {
 namespace {
 
-constexpr float kMarchStep = 0.5f;     // px; gaps thinner than this can be stepped over
-constexpr float kOutlineReach = 3.0f;  // px from a boundary pixel centre to its outline
-constexpr float kMinimumWidth = 2.0f;  // px; thinner slivers are not graspable
+constexpr float kSegmentSampleStep = 0.5f;  // px, as the independent checker samples
 constexpr float kNotWithinReach = -1.0f;
 constexpr float kLeftTheFrame = -2.0f;
 
@@ -31,7 +30,7 @@ bool is_boundary(const ImageView& image, int x, int y) {
 // 1/64 of the step: 0.008 px for the march, far below the outline's own quantisation.
 float crossing_between(const ImageView& image, Point2f origin, Point2f direction, float a,
                        float b) {
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < kBisectionSteps; ++i) {
     const float middle = 0.5f * (a + b);
     const Point2f p = origin + middle * direction;
     if (part_indicator(image, p.x, p.y) >= 0.5f) a = middle;
@@ -105,7 +104,7 @@ float segment_inside_fraction(const ImageView& image, Point2f p1, Point2f p2) {
   if (width <= 0.0f) return 0.0f;
   const Point2f axis = (1.0f / width) * span;
   const float trim = width * 0.25f < 2.0f ? width * 0.25f : 2.0f;
-  const int samples = static_cast<int>(std::ceil((width - 2 * trim) / kMarchStep)) + 1;
+  const int samples = static_cast<int>(std::ceil((width - 2 * trim) / kSegmentSampleStep)) + 1;
   const int n = samples < 2 ? 2 : samples;
   int count = 0;
   for (int i = 0; i < n; ++i) {
@@ -136,7 +135,7 @@ bool inward_normal_at(const ImageView& image, int x, int y, Point2f& normal) {
 ContactSearch march_to_opposite(const ImageView& image, Point2f p1, Point2f direction,
                                 float max_opening_px, ContactPair& out) {
   const Point2f origin = p1 + 0.01f * direction;
-  const float width = first_exit(image, origin, direction, kMarchStep, max_opening_px);
+  const float width = first_exit(image, origin, direction, kMarchStepPx, max_opening_px);
   if (width == kLeftTheFrame) return ContactSearch::NoOpposite;
   if (width < 0.0f) return ContactSearch::TooWide;
   out.p1 = p1;
@@ -144,7 +143,7 @@ ContactSearch march_to_opposite(const ImageView& image, Point2f p1, Point2f dire
   out.width = width + 0.01f;
   out.p2 = p1 + out.width * direction;
   if (out.width > max_opening_px) return ContactSearch::TooWide;
-  if (out.width < kMinimumWidth) return ContactSearch::LeavesPart;
+  if (out.width < kMinimumWidthPx) return ContactSearch::LeavesPart;
   if (!normal_near(image, out.p2, direction, out.normal2)) return ContactSearch::NoNormal;
   return ContactSearch::Found;
 }
@@ -155,7 +154,7 @@ ContactSearch find_opposite_contact(const ImageView& image, const BoundaryPixel&
   if (!inward_normal_at(image, start.x, start.y, inward)) return ContactSearch::NoNormal;
   const Point2f centre{float(start.x), float(start.y)};
   // The contact is where the outline is, not at the pixel centre half a pixel inside it.
-  const float back = first_exit(image, centre, -1.0f * inward, 0.25f, kOutlineReach);
+  const float back = first_exit(image, centre, -1.0f * inward, kOutlineStepPx, kOutlineReachPx);
   if (back < 0.0f) return ContactSearch::NoNormal;
   out.normal1 = inward;
   return march_to_opposite(image, centre - back * inward, inward, max_opening_px, out);

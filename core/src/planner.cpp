@@ -7,14 +7,15 @@
 #include "plan_preparation.hpp"
 #include "quadgrasp/orientation_spread.hpp"
 #include "quadgrasp/quadtree.hpp"
+#include "quadgrasp/search_limits.hpp"
 
 namespace quadgrasp {
 namespace {
 
-constexpr int kContactsPerWindow = 32;
-
-void evaluate_level(Workspace& ws, std::uint32_t begin, std::uint32_t end,
-                    CandidateEvaluation& evaluation, LevelStats& stats) {
+// Returns false when the work budget ran out part-way through the level.
+bool evaluate_level(Workspace& ws, std::uint32_t begin, std::uint32_t end,
+                    CandidateEvaluation& evaluation, const PlanResult& result,
+                    std::uint32_t budget, LevelStats& stats) {
   stats.windows = end - begin;
   std::uint32_t contacts[kContactsPerWindow];
   for (std::uint32_t n = begin; n < end; ++n) {
@@ -25,10 +26,12 @@ void evaluate_level(Workspace& ws, std::uint32_t begin, std::uint32_t end,
       // Small windows' midlines meet pixels their parents' already sampled: try each once.
       BoundaryPixel& contact = ws.boundary.pixels[contacts[i]];
       if (contact.sampled) continue;
+      if (result.candidates >= budget) return false;
       contact.sampled = true;
       evaluation.evaluate(contact, spread, stats);
     }
   }
+  return true;
 }
 
 }  // namespace
@@ -40,7 +43,7 @@ Status plan(const ImageView& image, const PlannerConfig& config, Workspace& ws,
   ws.candidate_count = 0;
   quadtree_start(ws.windows, ws.boundary, result.part);
   std::uint32_t begin = 0, end = ws.windows.count;
-  bool found = false, pool_full = false;
+  bool found = false, pool_full = false, budget_spent = false;
   float best_cost = 3.0e38f;
   for (int level = 1; level <= config.max_level && begin < end; ++level) {
     if (level > 1) {
@@ -50,16 +53,20 @@ Status plan(const ImageView& image, const PlannerConfig& config, Workspace& ws,
       if (begin == end) break;  // every window is down to one pixel
     }
     result.level = level;
-    evaluate_level(ws, begin, end, evaluation, result.levels[level]);
+    budget_spent = !evaluate_level(ws, begin, end, evaluation, result, config.max_first_contacts,
+                                   result.levels[level]);
     if (evaluation.select(level, best_cost)) {
       found = true;
       best_cost = result.grasp.cost;
     }
     if (observer) observer->phase_done(PlanPhase::Level, level);
-    if (pool_full) result.truncated = true;
-    if ((found && config.early_stopping) || pool_full) break;
+    if (pool_full || budget_spent) result.truncated = true;
+    if ((found && config.early_stopping) || pool_full || budget_spent) break;
   }
-  result.status = found ? Status::Ok : pool_full ? Status::PoolFull : Status::NoGrasp;
+  result.status = found          ? Status::Ok
+                  : budget_spent ? Status::BudgetSpent
+                  : pool_full    ? Status::PoolFull
+                                 : Status::NoGrasp;
   return result.status;
 }
 

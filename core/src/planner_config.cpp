@@ -21,7 +21,7 @@ Status validate(const PlannerConfig& c) {
                   finite_non_negative(c.collision_tolerance) && c.collision_tolerance < 1.0f &&
                   finite_non_negative(c.contact_band_px) &&
                   c.contact_band_px < g.finger_depth_px + g.clearance_px &&
-                  c.max_level >= 1 && c.max_level <= kMaxLevels && c.alternatives >= 0 &&
+                  c.max_level >= 1 && c.max_level <= kMaxLevels && c.max_first_contacts >= 1 && c.alternatives >= 0 &&
                   c.alternatives <= kMaxAlternatives;
   return ok ? Status::Ok : Status::InvalidConfig;
 }

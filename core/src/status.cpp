@@ -9,6 +9,7 @@ const char* status_name(Status status) {
     case Status::NoPart: return "no_part";
     case Status::PartClipped: return "clipped";
     case Status::PoolFull: return "pool_full";
+    case Status::BudgetSpent: return "budget_spent";
     case Status::FrameTooLarge: return "frame_too_large";
     case Status::InvalidImage: return "invalid_image";
     case Status::InvalidConfig: return "invalid_config";
@@ -23,6 +24,7 @@ const char* status_message(Status status) {
     case Status::NoPart: return "no part separates from the background";
     case Status::PartClipped: return "every part in view touches the frame border";
     case Status::PoolFull: return "the quadtree node pool filled before a grasp was found";
+    case Status::BudgetSpent: return "the work budget of first contacts was spent before a grasp was found";
     case Status::FrameTooLarge: return "the frame exceeds the compile-time frame capacity";
     case Status::InvalidImage: return "the image view is empty, null or has a short stride";
     case Status::InvalidConfig: return "a planner setting is out of its valid range";

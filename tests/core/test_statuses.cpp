@@ -65,7 +65,7 @@ TEST_CASE("a frame larger than the capacity is reported, never written past") {
 }
 
 TEST_CASE("every status has a name and a message") {
-  for (int s = 0; s <= int(Status::InvalidConfig); ++s) {
+  for (int s = 0; s <= int(Status::InvalidConfig); ++s) {  // InvalidConfig is the last
     CHECK(std::string(status_name(Status(s))) != "unknown");
     CHECK(std::string(status_message(Status(s))).size() > 10);
   }
@@ -85,4 +85,18 @@ TEST_CASE("a stride wider than the width is honoured") {
   CHECK(b.status == Status::Ok);
   CHECK(a.grasp.p1.x == b.grasp.p1.x);
   CHECK(a.grasp.p2.y == b.grasp.p2.y);
+}
+
+TEST_CASE("the work budget bounds a plan's first contacts, and is reported when spent") {
+  Canvas canvas(300, 300);
+  canvas.fill_circle(150, 150, 120);  // too wide everywhere: the search would go to the end
+  PlannerConfig config;
+  config.gripper.max_opening_px = 100;
+  const PlanResult unbounded = plan_on(canvas, config);
+  REQUIRE(unbounded.status == Status::NoGrasp);
+  config.max_first_contacts = unbounded.candidates / 3;
+  const PlanResult bounded = plan_on(canvas, config);
+  CHECK(bounded.status == Status::BudgetSpent);
+  CHECK(bounded.candidates == config.max_first_contacts);
+  CHECK(bounded.truncated);
 }
