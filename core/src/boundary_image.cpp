@@ -44,34 +44,48 @@ float grey_orientation(std::uint8_t grey) {
   return (static_cast<float>(grey) - 0.5f) * static_cast<float>(kPi / kOrientationLevels);
 }
 
+namespace {
+
+// Part pixels of word `w` of row y with a 4-neighbour outside the part: the part's bits and not
+// the bits of pixels whose left, right, upper and lower neighbours are all part.
+std::uint64_t boundary_bits(const PartBits& bits, int y, int w) {
+  const std::uint64_t* row = bits.words[y];
+  const std::uint64_t here = row[w];
+  const std::uint64_t left = (here << 1) | (row[w - 1] >> 63);
+  const std::uint64_t right = (here >> 1) | (row[w + 1] << 63);
+  const std::uint64_t up = y > 0 ? bits.words[y - 1][w] : 0;
+  const std::uint64_t down = y + 1 < bits.height ? bits.words[y + 1][w] : 0;
+  return here & ~(left & right & up & down);
+}
+
+}  // namespace
+
 void encode_boundary(const ImageView& mask, const PartSummary& part, PartBits& bits,
                      const MutableImageView& out, BoundaryList& boundary) {
   boundary.count = 0;
-  if (part.max_x >= part.min_x) pack_part_bits(mask, part, bits);
+  const bool has_part = part.max_x >= part.min_x;
+  if (has_part) pack_part_bits(mask, part, bits);
+  const int first_word = (part.min_x + PartBits::kPadBits) >> 6;
+  const int last_word = (part.max_x + PartBits::kPadBits) >> 6;
   for (int y = 0; y < mask.height; ++y) {
     std::uint8_t* row = out.row(y);
     std::memset(row, 0, static_cast<std::size_t>(mask.width));
-    if (y < part.min_y || y > part.max_y) continue;
+    if (!has_part || y < part.min_y || y > part.max_y) continue;
     const std::uint8_t* here = mask.row(y);
-    const std::uint8_t* above = y > 0 ? mask.row(y - 1) : nullptr;
-    const std::uint8_t* below = y + 1 < mask.height ? mask.row(y + 1) : nullptr;
-    for (int x = part.min_x; x <= part.max_x; ++x) {
-      if (here[x] != kMaskPart) continue;
-      const bool interior = x > 0 && x + 1 < mask.width && above && below &&
-                            here[x - 1] == kMaskPart && here[x + 1] == kMaskPart &&
-                            above[x] == kMaskPart && below[x] == kMaskPart;
-      if (interior) {
-        row[x] = 255;
-        continue;
+    for (int x = part.min_x; x <= part.max_x; ++x) row[x] = here[x] == kMaskPart ? 255 : 0;
+    for (int w = first_word; w <= last_word; ++w) {
+      std::uint64_t pending = boundary_bits(bits, y, w);
+      while (pending) {
+        const int x = (w << 6) - PartBits::kPadBits + __builtin_ctzll(pending);
+        pending &= pending - 1;
+        Point2f normal;
+        // A one-pixel sliver can have no defined normal; it is still boundary, with any code.
+        const std::uint8_t grey =
+            inward_normal(bits, x, y, normal) ? orientation_grey(normal.x, normal.y) : 1;
+        row[x] = grey;
+        boundary.pixels[boundary.count++] = {static_cast<std::uint16_t>(x),
+                                             static_cast<std::uint16_t>(y), grey, false};
       }
-      Point2f normal;
-      // A one-pixel sliver can have no defined normal; it is still boundary, with any code.
-      const std::uint8_t grey =
-          inward_normal(bits, x, y, normal) ? orientation_grey(normal.x, normal.y)
-                                                          : std::uint8_t(1);
-      row[x] = grey;
-      boundary.pixels[boundary.count++] = {static_cast<std::uint16_t>(x),
-                                           static_cast<std::uint16_t>(y), grey, false};
     }
   }
 }

@@ -16,7 +16,7 @@ constexpr int kRadius = 6;  // 3 sigma
 constexpr int kSpan = 2 * kRadius + 1;
 constexpr double kSigma = 2.0;
 constexpr int kPatterns = 1 << kSpan;
-constexpr int kPadBits = 64;  // one spare word left of each row: x - kRadius is never negative
+constexpr int kPadBits = PartBits::kPadBits;  // x - kRadius is never negative
 
 struct Kernel {
   float gauss[kSpan];       // G(i)
@@ -58,6 +58,17 @@ unsigned row_pattern(const PartBits& bits, int x, int y) {
   return static_cast<unsigned>(value) & (kPatterns - 1);
 }
 
+// The part bit (bit 0: kMaskPart is odd, kMaskObstacle and kMaskBackground even) of eight
+// mask bytes, gathered into one byte by a multiply.
+std::uint64_t part_bits_of_eight(const std::uint8_t* bytes) {
+  std::uint64_t word;
+  std::memcpy(&word, bytes, 8);
+  return ((word & 0x0101010101010101ull) * 0x0102040810204080ull) >> 56;
+}
+
+static_assert((kMaskPart & 1) == 1 && (kMaskObstacle & 1) == 0 && (kMaskBackground & 1) == 0,
+              "part_bits_of_eight reads the part from bit 0 of the mask");
+
 }  // namespace
 
 void pack_part_bits(const ImageView& mask, const PartSummary& part, PartBits& bits) {
@@ -69,12 +80,23 @@ void pack_part_bits(const ImageView& mask, const PartSummary& part, PartBits& bi
   for (int y = part.min_y - kRadius; y <= part.max_y + kRadius; ++y) {
     if (y < 0 || y >= mask.height) continue;
     std::uint64_t* row_words = bits.words[y];
-    std::memset(row_words + first_word, 0,
-                sizeof(std::uint64_t) * static_cast<std::size_t>(last_word - first_word + 2));
     const std::uint8_t* row = mask.row(y);
-    for (int x = x0; x <= x1; ++x) {
-      const int position = x + kPadBits;
-      row_words[position >> 6] |= std::uint64_t(row[x] == kMaskPart) << (position & 63);
+    row_words[first_word - 1] = 0;
+    row_words[last_word + 1] = 0;
+    for (int w = first_word; w <= last_word; ++w) {
+      std::uint64_t value = 0;
+      for (int chunk = 0; chunk < 8; ++chunk) {
+        const int x = (w << 6) - kPadBits + chunk * 8;
+        std::uint64_t eight = 0;
+        if (x >= 0 && x + 8 <= mask.width) {
+          eight = part_bits_of_eight(row + x);
+        } else {
+          for (int i = 0; i < 8; ++i)
+            if (x + i >= 0 && x + i < mask.width && row[x + i] == kMaskPart) eight |= 1u << i;
+        }
+        value |= eight << (chunk * 8);
+      }
+      row_words[w] = value;
     }
   }
 }

@@ -12,8 +12,10 @@
 
 namespace quadgrasp {
 
-// One bit per pixel of the chosen part, one spare 64-bit word either side of each row.
+// One bit per pixel of the chosen part: pixel x of row y is bit (x + kPadBits) % 64 of
+// words[y][(x + kPadBits) / 64]; a spare word either side of each row reads as outside.
 struct PartBits {
+  static constexpr int kPadBits = 64;
   static constexpr int kWordsPerRow = kMaxWidth / 64 + 3;
   std::uint64_t words[kMaxHeight][kWordsPerRow];
   int width;
