@@ -1,5 +1,7 @@
 // What the planner says when there is nothing to grasp, or it is asked the impossible.
 #include <catch2/catch.hpp>
+#include <cstring>
+#include <vector>
 
 #include "planning_fixture.hpp"
 
@@ -99,4 +101,27 @@ TEST_CASE("the work budget bounds a plan's first contacts, and is reported when 
   CHECK(bounded.status == Status::BudgetSpent);
   CHECK(bounded.candidates == config.max_first_contacts);
   CHECK(bounded.truncated);
+}
+
+TEST_CASE("what a workspace held before never changes a plan") {
+  Canvas clipped(60, 40);
+  clipped.fill_rectangle(15, 20, 32, 20, 0);  // touches the left edge
+  Canvas whole(200, 160);
+  whole.fill_rectangle(100, 80, 90, 40, 15);
+  Workspace& ws = shared_workspace();
+  for (const Canvas* canvas : {&clipped, &whole}) {
+    const std::size_t pixels = std::size_t(canvas->width) * canvas->height;
+    PlanResult clean, dirty;
+    std::memset(static_cast<void*>(&ws), 0, sizeof ws);
+    plan(canvas->view(), PlannerConfig{}, ws, clean);
+    const std::vector<std::uint8_t> clean_boundary(ws.boundary_image().data,
+                                                   ws.boundary_image().data + pixels);
+    std::memset(static_cast<void*>(&ws), 0xff, sizeof ws);
+    plan(canvas->view(), PlannerConfig{}, ws, dirty);
+    CHECK(dirty.status == clean.status);
+    CHECK(dirty.part.boundary_px == clean.part.boundary_px);
+    CHECK(dirty.grasp.p1.x == clean.grasp.p1.x);
+    CHECK(dirty.grasp.p2.y == clean.grasp.p2.y);
+    CHECK(std::memcmp(ws.boundary_image().data, clean_boundary.data(), pixels) == 0);
+  }
 }
