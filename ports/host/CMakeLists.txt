@@ -1,0 +1,14 @@
+# ports/host: the host computer as a robot cell: PGM files for a camera, pictures of plans,
+# and a gripper simulated in software.
+add_library(quadgrasp_host STATIC
+  src/pgm_reader.cpp
+  src/atomic_file.cpp
+  src/pnm_writer.cpp
+  src/canvas.cpp
+  src/overlay.cpp
+  src/file_camera.cpp
+  src/simulated_gripper.cpp
+)
+target_include_directories(quadgrasp_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(quadgrasp_host PUBLIC quadgrasp_hal quadgrasp_core)
+target_compile_options(quadgrasp_host PRIVATE -Werror)
