@@ -181,9 +181,10 @@ PgmReadResult check_magic(Scanner& in, const std::string& name, bool& plain) {
     return failure(name, PgmStatus::NotPgm,
                    std::string("not a PGM file (magic P") + static_cast<char>(kind) + what + ")");
   }
+  if (kind == kEnd) return failure(name, PgmStatus::NotPgm, "not a PGM file (one byte long)");
   char text[64];
   std::snprintf(text, sizeof text, "not a PGM file (starts with bytes 0x%02x 0x%02x)", p & 0xff,
-                kind == kEnd ? 0 : kind & 0xff);
+                kind & 0xff);
   return failure(name, PgmStatus::NotPgm, text);
 }
 

@@ -17,7 +17,7 @@ bool finite_positive(float v) { return std::isfinite(v) && v > 0.0f; }
 }  // namespace
 
 SimulatedGripper::SimulatedGripper(const SimulatedGripperConfig& config) : config_(config) {
-  state_.width_mm = config_.stroke_mm;
+  state_.width_mm = 0.0f;  // where the jaws are is unknown until referenced; say closed
 }
 
 void SimulatedGripper::note(const std::string& line) {

@@ -1,0 +1,58 @@
+#pragma once
+// A fresh folder per test case (tests run in parallel), removed with everything in it.
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+namespace quadgrasp::test {
+
+class ScratchDir {
+ public:
+  ScratchDir() {
+    char pattern[] = "/tmp/quadgrasp-test-XXXXXX";
+    const char* made = ::mkdtemp(pattern);
+    path_ = made ? made : "/tmp";
+  }
+  ~ScratchDir() {
+    if (path_ != "/tmp") std::system(("rm -rf '" + path_ + "'").c_str());
+  }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+inline void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+inline std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Names in a folder, for checking that nothing (no temporary file) was left behind.
+inline std::vector<std::string> folder_entries(const std::string& folder) {
+  std::vector<std::string> names;
+  std::string listing;
+  const std::string list_file = folder + ".listing";
+  std::system(("ls -A '" + folder + "' > '" + list_file + "' 2>/dev/null").c_str());
+  std::ifstream in(list_file);
+  for (std::string line; std::getline(in, line);) names.push_back(line);
+  std::remove(list_file.c_str());
+  return names;
+}
+
+inline bool tool_exists(const std::string& tool) {
+  return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+inline int run(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace quadgrasp::test
