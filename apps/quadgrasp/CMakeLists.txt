@@ -1,0 +1,22 @@
+# quadgrasp: the command line (plan, batch, pick). See docs/host-port.md.
+add_executable(quadgrasp
+  main.cpp
+  help_text.cpp
+  arguments.cpp
+  config_file.cpp
+  plan_settings.cpp
+  frame_planner.cpp
+  plan_outcome.cpp
+  json_output.cpp
+  summary_text.cpp
+  csv_output.cpp
+  plan_command.cpp
+  batch_command.cpp
+  pick_command.cpp
+  pick_sequence.cpp
+  pick_over_can.cpp
+  gripper_text.cpp
+)
+target_link_libraries(quadgrasp PRIVATE quadgrasp_host quadgrasp_hal quadgrasp_core)
+target_compile_definitions(quadgrasp PRIVATE QUADGRASP_VERSION="${PROJECT_VERSION}")
+target_compile_options(quadgrasp PRIVATE -Werror)

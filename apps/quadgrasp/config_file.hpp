@@ -1,0 +1,19 @@
+#pragma once
+// A cell's gripper and planner settings in a file: `key = value` lines, `#` starts a comment,
+// keys are the long option names without the dashes (max-opening = 40mm).
+#include <string>
+#include <vector>
+
+namespace quadgrasp::cli {
+
+// One setting and where it came from ("--bound" or "cell.conf:3"), for error messages.
+struct Setting {
+  std::string key;
+  std::string value;
+  std::string origin;
+};
+
+// Throws CliError naming the file (and line) on any problem.
+std::vector<Setting> read_config_file(const std::string& path);
+
+}  // namespace quadgrasp::cli

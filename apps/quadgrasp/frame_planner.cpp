@@ -1,0 +1,64 @@
+#include "frame_planner.hpp"
+
+#include <chrono>
+
+#include "cli_error.hpp"
+#include "quadgrasp/host/file_camera.hpp"
+#include "quadgrasp/host/pnm_writer.hpp"
+#include "quadgrasp/planner.hpp"
+
+namespace quadgrasp::cli {
+
+FramePlanner::FramePlanner()
+    : workspace_(std::make_unique<Workspace>()), frame_pixels_(kMaxPixels) {}
+
+bool FramePlanner::plan_next(hal::Camera& camera, const std::string& path_for_errors,
+                             const PlanSettings& settings, PlanRecord& record) {
+  record = PlanRecord{};
+  frame_ = ImageView{};
+  const hal::CaptureStatus captured =
+      camera.capture(frame_pixels_.data(), frame_pixels_.size(), frame_, 0);
+  if (captured == hal::CaptureStatus::EndOfStream) return false;
+  // A file camera knows which file it read; another camera is named by the caller.
+  const auto* files = dynamic_cast<const host::FileCamera*>(&camera);
+  record.path = files ? files->current_path() : path_for_errors;
+  if (captured != hal::CaptureStatus::Ok) {
+    record.read_status = files ? files->last_read().status : host::PgmStatus::CannotOpen;
+    record.read_error = camera.error();
+    return true;
+  }
+  record.read = true;
+  record.width = frame_.width;
+  record.height = frame_.height;
+  const auto start = std::chrono::steady_clock::now();
+  if (settings.exhaustive) {
+    plan_exhaustive(frame_, settings.config, *workspace_, record.result);
+  } else {
+    plan(frame_, settings.config, *workspace_, record.result);
+  }
+  const auto stop = std::chrono::steady_clock::now();
+  record.time_us = std::chrono::duration<double, std::micro>(stop - start).count();
+  return true;
+}
+
+void FramePlanner::write_overlay(const std::string& path, const PlanRecord& record,
+                                 const GripperModel& gripper,
+                                 const host::OverlayOptions& options) const {
+  if (!record.read) return;
+  host::RgbImage picture;
+  host::draw_overlay(frame_, *workspace_, record.result, gripper, options, picture);
+  const host::WriteResult written = host::write_ppm(path, picture);
+  if (!written.ok) throw CliError(written.message);
+}
+
+void FramePlanner::write_encoded(const std::string& path, const PlanRecord& record) const {
+  if (!record.read) return;
+  const ImageView encoded = workspace_->boundary_image();
+  if (encoded.width != frame_.width || encoded.height != frame_.height || encoded.width <= 0)
+    throw CliError(path + ": no boundary image: the plan stopped before encoding (" +
+                   status_name(record.result.status) + ")");
+  const host::WriteResult written = host::write_pgm(path, encoded);
+  if (!written.ok) throw CliError(written.message);
+}
+
+}  // namespace quadgrasp::cli

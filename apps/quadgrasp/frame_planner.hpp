@@ -1,0 +1,48 @@
+#pragma once
+// One frame from a camera through the planner, timed; and the pictures of that plan. Owns the
+// planner's workspace (allocated once, ~20 MB, never on the stack) and the frame buffer.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plan_settings.hpp"
+#include "quadgrasp/hal/camera.hpp"
+#include "quadgrasp/host/overlay.hpp"
+#include "quadgrasp/host/pgm_reader.hpp"
+#include "quadgrasp/plan_result.hpp"
+#include "quadgrasp/workspace.hpp"
+
+namespace quadgrasp::cli {
+
+// What happened to one image: read (or not), planned, how long the plan took.
+struct PlanRecord {
+  std::string path;
+  bool read = false;            // the frame was read; `result` is valid
+  host::PgmStatus read_status = host::PgmStatus::Ok;
+  std::string read_error;       // one line when !read
+  int width = 0;
+  int height = 0;
+  PlanResult result;
+  double time_us = 0.0;         // plan() alone, not the file read
+};
+
+class FramePlanner {
+ public:
+  FramePlanner();
+
+  // Captures the next frame from `camera` and plans on it. False at the end of the stream.
+  bool plan_next(hal::Camera& camera, const std::string& path_for_errors,
+                 const PlanSettings& settings, PlanRecord& record);
+
+  // Pictures of the last plan. Throw CliError naming the file when it cannot be written.
+  void write_overlay(const std::string& path, const PlanRecord& record,
+                     const GripperModel& gripper, const host::OverlayOptions& options) const;
+  void write_encoded(const std::string& path, const PlanRecord& record) const;
+
+ private:
+  std::unique_ptr<Workspace> workspace_;
+  std::vector<std::uint8_t> frame_pixels_;
+  ImageView frame_;
+};
+
+}  // namespace quadgrasp::cli

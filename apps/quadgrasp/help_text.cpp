@@ -1,0 +1,103 @@
+#include "help_text.hpp"
+
+namespace quadgrasp::cli {
+
+#define QUADGRASP_PLANNER_OPTIONS                                                              \
+  "Gripper (lengths in pixels, e.g. 24 or 24px, or in mm, e.g. 6mm, with --mm-per-px):\n"      \
+  "  --max-opening L     widest jaw opening (default 160 px)\n"                                \
+  "  --finger-width L    finger extent across the grasp axis (default 24 px)\n"                \
+  "  --finger-depth L    finger extent along the grasp axis (default 12 px)\n"                 \
+  "  --clearance L       opening beyond each contact while approaching (default 2 px)\n"       \
+  "  --mm-per-px S       millimetres per pixel of the frame\n"                                 \
+  "Planner:\n"                                                                                  \
+  "  --threshold V|otsu  fixed grey threshold 0..254, or Otsu's (default otsu)\n"              \
+  "  --polarity P        auto (from the frame border), brighter or darker part (default auto)\n" \
+  "  --bound X           upper bound on an acceptable cost (default 0.7)\n"                    \
+  "  --weights a,b,c     cost weights of curvature, parallelism, centre distance\n"            \
+  "                      (default 0.35,0.35,0.30)\n"                                           \
+  "  --max-level N       deepest quadtree level searched, 1..12 (default 10)\n"                \
+  "  --alternatives K    runner-up grasps to report, 0..4 (default 4)\n"                       \
+  "  --exhaustive        try every boundary pixel instead of the quadtree (slow reference)\n"  \
+  "  --config FILE       settings from FILE: 'key = value' lines with the option names\n"      \
+  "                      above (max-opening = 40mm), '#' comments; the command line wins\n"
+
+#define QUADGRASP_EXIT_STATUS                                                                  \
+  "Exit status:\n"                                                                              \
+  "  0  a grasp was planned\n"                                                                  \
+  "  1  no grasp: none acceptable, no part in view, or the part is clipped by the frame\n"       \
+  "  2  bad input or usage: unreadable or malformed image, bad option or config file,\n"       \
+  "     output file not writable (one line on stderr says which and why)\n"
+
+const char* const kMainHelp =
+    "quadgrasp: plans parallel-jaw grasps on images of planar parts (Stanley, Wu & Gruver 2000)\n"
+    "\n"
+    "Usage:\n"
+    "  quadgrasp plan IMAGE.pgm [options]           plan one image, print a summary or --json\n"
+    "  quadgrasp batch DIR|FILES... [options]       plan many images, print a summary\n"
+    "  quadgrasp pick IMAGE.pgm --mm-per-px S --sim [options]\n"
+    "                                               plan, then grasp with a simulated gripper\n"
+    "  quadgrasp --help | COMMAND --help | --version\n"
+    "\n"
+    "Images are PGM (P5 or P2, maxval 1..65535). Coordinates are pixels: x right, y down,\n"
+    "origin at the centre of the top-left pixel.\n"
+    "\n" QUADGRASP_EXIT_STATUS
+    "  3  pick only: the gripper faulted or the grasp failed\n";
+
+const char* const kPlanHelp =
+    "Usage: quadgrasp plan IMAGE.pgm [options]\n"
+    "\n"
+    "Plans one grasp on IMAGE.pgm and prints a short summary.\n"
+    "\n"
+    "Output:\n"
+    "  --json              print exactly one JSON object instead (docs/host-port.md):\n"
+    "                      status ok|no_grasp|no_part|clipped|error, detail (the planner's\n"
+    "                      status), image, grasp (null unless ok), alternatives, level,\n"
+    "                      candidates, rejected, part, time_us\n"
+    "  --overlay OUT.ppm   picture of the plan: part, boundary, contacts, fingers, axis\n"
+    "  --overlay-windows   also draw the quadtree windows examined, one colour per level\n"
+    "  --encoded OUT.pgm   the boundary image: 0 outside, 255 inside, 1..254 the boundary's\n"
+    "                      orientation\n"
+    "\n" QUADGRASP_PLANNER_OPTIONS "\n" QUADGRASP_EXIT_STATUS;
+
+const char* const kBatchHelp =
+    "Usage: quadgrasp batch DIR|FILES... [options]\n"
+    "\n"
+    "Plans every image (a folder stands for its *.pgm files, sorted by name), shows progress\n"
+    "on a terminal, and ends with a summary: ok / no grasp / errors, median and max time.\n"
+    "\n"
+    "Output:\n"
+    "  --csv OUT.csv       one row per image\n"
+    "  --jsonl OUT.jsonl   one 'plan --json' object per line (graspeval batch-check reads it)\n"
+    "  --quiet             no progress and no per-image error lines, the summary only\n"
+    "\n" QUADGRASP_PLANNER_OPTIONS
+    "\n"
+    "Exit status:\n"
+    "  0  every image was read and planned (whatever the outcome)\n"
+    "  2  bad usage, or at least one image could not be read (each is named on stderr)\n";
+
+const char* const kPickHelp =
+    "Usage: quadgrasp pick IMAGE.pgm --mm-per-px S (--sim | --can IFACE --node N) [options]\n"
+    "\n"
+    "Plans a grasp, opens the gripper to the planned width plus the clearance on each side,\n"
+    "prints the grasp pose, closes on the part and reports: gripped, no part, or a fault.\n"
+    "\n"
+    "Gripper:\n"
+    "  --sim               a simulated gripper (logs its commands, models jaw travel)\n"
+    "  --can IFACE --node N  a CANopen gripper on SocketCAN interface IFACE (not built yet)\n"
+    "  --speed MM/S        closing and opening speed (default 50)\n"
+    "  --force F           force limit, share of the maximum 0..1 (default 0.5)\n"
+    "  --epsilon MM        accepted deviation from the planned width, each way (default 1)\n"
+    "  --timeout-ms T      longest close (default 5000)\n"
+    "  --stroke MM         simulated gripper: widest opening (default 100)\n"
+    "  --part-width MM     simulated gripper: true width of the part between the jaws\n"
+    "                      (default: the planned width)\n"
+    "  --no-part           simulated gripper: nothing between the jaws\n"
+    "\n" QUADGRASP_PLANNER_OPTIONS
+    "\n"
+    "Exit status:\n"
+    "  0  gripped\n"
+    "  1  no grasp planned, or the jaws closed on nothing\n"
+    "  2  bad input or usage\n"
+    "  3  the gripper faulted or the grasp failed\n";
+
+}  // namespace quadgrasp::cli

@@ -1,0 +1,115 @@
+#include "json_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "plan_outcome.hpp"
+
+namespace quadgrasp::cli {
+namespace {
+
+std::string number(double v, int decimals) {
+  if (!std::isfinite(v)) return "null";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, v);
+  // "-0.000" is a valid JSON number, but it reads badly.
+  if (text[0] == '-' && std::strtod(text, nullptr) == 0.0) return number(0.0, decimals);
+  return text;
+}
+
+std::string point(Point2f p) { return "[" + number(p.x, 3) + "," + number(p.y, 3) + "]"; }
+
+// Length of a valid UTF-8 sequence starting at s[i], or 0.
+std::size_t utf8_length(const std::string& s, std::size_t i) {
+  const unsigned char c = static_cast<unsigned char>(s[i]);
+  std::size_t n = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c <= 0xdf ? 2 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return 0;
+  return n;
+}
+
+std::string grasp_json(const Grasp& g, double mm_per_px) {
+  std::string out = "{\"p1\":" + point(g.p1) + ",\"p2\":" + point(g.p2) +
+                    ",\"center\":" + point(g.center) + ",\"angle_deg\":" + number(g.angle_deg, 3) +
+                    ",\"width_px\":" + number(g.width_px, 3);
+  if (mm_per_px > 0.0) out += ",\"width_mm\":" + number(g.width_px * mm_per_px, 3);
+  out += ",\"cost\":" + number(g.cost, 4) + ",\"curvature\":" + number(g.curvature, 4) +
+         ",\"parallelism\":" + number(g.parallelism, 4) +
+         ",\"center_distance\":" + number(g.center_distance, 4) +
+         ",\"level\":" + std::to_string(g.level) + "}";
+  return out;
+}
+
+std::string rejected_json(const Rejections& r) {
+  return "{\"no_opposite\":" + std::to_string(r.no_opposite) +
+         ",\"too_wide\":" + std::to_string(r.too_wide) +
+         ",\"leaves_part\":" + std::to_string(r.leaves_part) +
+         ",\"outside_cone\":" + std::to_string(r.outside_cone) +
+         ",\"over_bound\":" + std::to_string(r.over_bound) +
+         ",\"collision\":" + std::to_string(r.collision) + "}";
+}
+
+std::string part_json(const PartSummary& p) {
+  return "{\"area_px\":" + std::to_string(p.area_px) + ",\"centroid\":" + point(p.centroid) +
+         ",\"threshold\":" + std::to_string(p.threshold) +
+         ",\"polarity\":\"" + (p.part_darker ? "darker" : "brighter") + "\"" +
+         ",\"parts_in_view\":" + std::to_string(p.parts_in_view) +
+         ",\"bbox\":[" + std::to_string(p.min_x) + "," + std::to_string(p.min_y) + "," +
+         std::to_string(p.max_x) + "," + std::to_string(p.max_y) + "]}";
+}
+
+}  // namespace
+
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+      out += escaped;
+    } else if (c >= 0x80) {
+      const std::size_t n = utf8_length(text, i);
+      out += n ? text.substr(i, n) : "\xef\xbf\xbd";
+      i += n ? n : 1;
+      continue;
+    } else {
+      out += static_cast<char>(c);
+    }
+    ++i;
+  }
+  return out + "\"";
+}
+
+std::string plan_json(const PlanRecord& record, double mm_per_px) {
+  const PlanOutcome outcome = outcome_of(record);
+  std::string out = std::string("{\"status\":\"") + outcome.status + "\",\"detail\":\"" +
+                    outcome.detail + "\"";
+  if (!record.read) {
+    return out + ",\"error\":" + json_string(record.read_error) +
+           ",\"image\":{\"path\":" + json_string(record.path) + "},\"grasp\":null}";
+  }
+  const PlanResult& r = record.result;
+  out += ",\"image\":{\"path\":" + json_string(record.path) +
+         ",\"width\":" + std::to_string(record.width) +
+         ",\"height\":" + std::to_string(record.height) + "}";
+  out += ",\"grasp\":" + (r.status == Status::Ok ? grasp_json(r.grasp, mm_per_px) : "null");
+  out += ",\"alternatives\":[";
+  const int alternatives = r.status == Status::Ok ? r.alternative_count : 0;
+  for (int i = 0; i < alternatives && i < kMaxAlternatives; ++i)
+    out += (i ? "," : "") + grasp_json(r.alternatives[i], mm_per_px);
+  out += "],\"level\":" + std::to_string(r.level) +
+         ",\"candidates\":" + std::to_string(r.candidates) +
+         ",\"rejected\":" + rejected_json(r.rejected) + ",\"part\":" + part_json(r.part) +
+         ",\"truncated\":" + (r.truncated ? "true" : "false");
+  if (mm_per_px > 0.0) out += ",\"mm_per_px\":" + number(mm_per_px, 6);
+  out += ",\"time_us\":" + number(record.time_us, 1) + "}";
+  return out;
+}
+
+}  // namespace quadgrasp::cli

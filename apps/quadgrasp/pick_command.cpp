@@ -1,0 +1,170 @@
+// quadgrasp pick IMAGE.pgm --mm-per-px S (--sim | --can IFACE --node N) [options]
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+
+#include "arguments.hpp"
+#include "cli_error.hpp"
+#include "commands.hpp"
+#include "frame_planner.hpp"
+#include "gripper_text.hpp"
+#include "help_text.hpp"
+#include "pick_over_can.hpp"
+#include "pick_sequence.hpp"
+#include "plan_outcome.hpp"
+#include "quadgrasp/host/file_camera.hpp"
+#include "quadgrasp/host/simulated_gripper.hpp"
+#include "summary_text.hpp"
+
+namespace quadgrasp::cli {
+namespace {
+
+struct PickCommand {
+  std::string image;
+  PlanSettingsBuilder settings;
+  bool simulated = false;
+  std::optional<CanTarget> can;
+  float speed_mm_s = 50.0f;
+  float force = 0.5f;
+  float epsilon_mm = 1.0f;
+  std::uint32_t timeout_ms = 5000;
+  float stroke_mm = 100.0f;
+  std::optional<float> part_width_mm;
+  bool no_part = false;
+};
+
+float positive(const std::string& option, const std::string& text) {
+  const double v = parse_number(option, text);
+  if (v <= 0.0) throw CliError(option + ": " + text + " must be more than zero");
+  return float(v);
+}
+
+bool parse(const std::vector<std::string>& words, PickCommand& command) {
+  Arguments arguments(words);
+  while (!arguments.done()) {
+    const std::string word = arguments.take();
+    if (word == "--help" || word == "-h") {
+      std::fputs(kPickHelp, stdout);
+      return false;
+    }
+    if (command.settings.take(word, arguments)) continue;
+    if (word == "--sim") {
+      command.simulated = true;
+    } else if (word == "--can") {
+      if (!command.can) command.can = CanTarget{};
+      command.can->interface = arguments.value(word);
+      if (command.can->interface.empty()) throw CliError("--can: the interface name is empty");
+    } else if (word == "--node") {
+      if (!command.can) command.can = CanTarget{};
+      command.can->node = int(parse_integer(word, arguments.value(word), 1, 127));
+    } else if (word == "--speed") {
+      command.speed_mm_s = positive(word, arguments.value(word));
+    } else if (word == "--force") {
+      command.force = positive(word, arguments.value(word));
+      if (command.force > 1.0f) throw CliError("--force: a share of the maximum, 0..1");
+    } else if (word == "--epsilon") {
+      const std::string text = arguments.value(word);
+      const double v = parse_number(word, text);
+      if (v < 0.0) throw CliError(word + ": " + text + " must be zero or more");
+      command.epsilon_mm = float(v);
+    } else if (word == "--timeout-ms") {
+      command.timeout_ms = std::uint32_t(parse_integer(word, arguments.value(word), 1, 600000));
+    } else if (word == "--stroke") {
+      command.stroke_mm = positive(word, arguments.value(word));
+    } else if (word == "--part-width") {
+      command.part_width_mm = positive(word, arguments.value(word));
+    } else if (word == "--no-part") {
+      command.no_part = true;
+    } else if (arguments.is_option(word)) {
+      throw CliError("pick: unknown option '" + word + "'");
+    } else if (command.image.empty()) {
+      command.image = word;
+    } else {
+      throw CliError("pick: one image at a time, got '" + word + "' too");
+    }
+  }
+  if (command.image.empty()) throw CliError("pick: no image given (quadgrasp pick IMAGE.pgm)");
+  if (command.simulated == bool(command.can))
+    throw CliError("pick: choose the gripper: --sim, or --can IFACE --node N");
+  if (command.can && (command.can->interface.empty() || command.can->node == 0))
+    throw CliError("pick: --can needs both the interface and --node N (1..127)");
+  return true;
+}
+
+void print_pose(const Grasp& g, double mm_per_px, const PickJob& job) {
+  std::printf("grasp pose  centre (%.2f, %.2f) px = (%.3f, %.3f) mm, axis %.1f deg\n",
+              g.center.x, g.center.y, g.center.x * mm_per_px, g.center.y * mm_per_px,
+              g.angle_deg);
+  std::printf("            width %.2f px = %.3f mm, open to %.3f mm before closing\n",
+              g.width_px, g.width_px * mm_per_px, job.approach_width_mm);
+}
+
+int print_pick_report(const PickReport& report, const std::vector<std::string>& log) {
+  for (const std::string& line : log) std::printf("  %s\n", line.c_str());
+  const hal::GripperState& s = report.state;
+  if (!report.failed_step.empty() || s.fault != hal::GripperFault::None) {
+    std::printf("result      fault: %s (%s)\n",
+                report.failed_step.empty() ? "gripper" : report.failed_step.c_str(),
+                fault_text(s.fault));
+    return kExitGripper;
+  }
+  switch (s.grasp) {
+    case hal::GraspOutcome::Gripped:
+      std::printf("result      gripped at %.3f mm\n", s.width_mm);
+      return kExitGrasp;
+    case hal::GraspOutcome::NoPart:
+      std::printf("result      no part: the jaws closed on nothing\n");
+      return kExitNoGrasp;
+    default:
+      std::printf("result      grasp %s at %.3f mm (the gripper log above says why)\n",
+                  outcome_text(s.grasp), s.width_mm);
+      return kExitGripper;
+  }
+}
+
+}  // namespace
+
+int run_pick(const std::vector<std::string>& words) {
+  PickCommand command;
+  if (!parse(words, command)) return kExitGrasp;
+  const PlanSettings settings = command.settings.resolve();
+  if (settings.mm_per_px <= 0.0)
+    throw CliError("pick: needs --mm-per-px S to turn the planned grasp into jaw widths");
+
+  FramePlanner planner;
+  host::FileCamera camera({command.image});
+  PlanRecord record;
+  planner.plan_next(camera, command.image, settings, record);
+  if (!record.read) throw CliError(record.read_error);
+  const PlanOutcome outcome = outcome_of(record);
+  if (record.result.status != Status::Ok) {
+    std::fputs(plan_summary(record, settings.mm_per_px).c_str(), stdout);
+    if (outcome.exit_status == kExitBadInput)
+      throw CliError(record.path + ": " + status_message(record.result.status));
+    return outcome.exit_status;
+  }
+
+  const Grasp& g = record.result.grasp;
+  const double scale = settings.mm_per_px;
+  PickJob job;
+  job.approach_width_mm =
+      float((g.width_px + 2.0 * settings.config.gripper.clearance_px) * scale);
+  job.grasp = hal::GraspRequest{float(g.width_px * scale), command.speed_mm_s, command.force,
+                                command.epsilon_mm, command.epsilon_mm, command.timeout_ms};
+  print_pose(g, scale, job);
+  if (command.can) return pick_over_can(*command.can, job);
+
+  host::SimulatedGripperConfig simulated;
+  simulated.stroke_mm = command.stroke_mm;
+  simulated.max_speed_mm_s = std::max(200.0f, command.speed_mm_s);
+  simulated.part_width_mm =
+      command.no_part ? -1.0f : command.part_width_mm.value_or(job.grasp.width_mm);
+  host::SimulatedGripper gripper(simulated);
+  std::printf("gripper     simulated, stroke %.1f mm\n", simulated.stroke_mm);
+  std::uint64_t clock_us = 0;
+  const PickReport report =
+      run_pick_sequence(gripper, job, [&clock_us] { return clock_us += 1000; });
+  return print_pick_report(report, gripper.log());
+}
+
+}  // namespace quadgrasp::cli

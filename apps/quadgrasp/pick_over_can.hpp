@@ -1,0 +1,17 @@
+#pragma once
+// `quadgrasp pick --can IFACE --node N`: the pick over a CANopen gripper on SocketCAN.
+#include <string>
+
+#include "pick_sequence.hpp"
+
+namespace quadgrasp::cli {
+
+struct CanTarget {
+  std::string interface;  // e.g. can0, vcan0
+  int node = 0;           // CANopen node id 1..127
+};
+
+// Runs `job` on the gripper at `target` and prints the report; returns the exit status.
+int pick_over_can(const CanTarget& target, const PickJob& job);
+
+}  // namespace quadgrasp::cli

@@ -1,0 +1,83 @@
+// quadgrasp plan IMAGE.pgm [options]
+#include <cstdio>
+
+#include "arguments.hpp"
+#include "cli_error.hpp"
+#include "commands.hpp"
+#include "frame_planner.hpp"
+#include "help_text.hpp"
+#include "json_output.hpp"
+#include "plan_outcome.hpp"
+#include "quadgrasp/host/file_camera.hpp"
+#include "summary_text.hpp"
+
+namespace quadgrasp::cli {
+namespace {
+
+struct PlanCommand {
+  std::string image;
+  PlanSettingsBuilder settings;
+  bool json = false;
+  std::string overlay;
+  bool overlay_windows = false;
+  std::string encoded;
+};
+
+bool parse(const std::vector<std::string>& words, PlanCommand& command) {
+  Arguments arguments(words);
+  while (!arguments.done()) {
+    const std::string word = arguments.take();
+    if (word == "--help" || word == "-h") {
+      std::fputs(kPlanHelp, stdout);
+      return false;
+    }
+    if (command.settings.take(word, arguments)) continue;
+    if (word == "--json") command.json = true;
+    else if (word == "--overlay") command.overlay = arguments.value(word);
+    else if (word == "--overlay-windows") command.overlay_windows = true;
+    else if (word == "--encoded") command.encoded = arguments.value(word);
+    else if (arguments.is_option(word)) throw CliError("plan: unknown option '" + word + "'");
+    else if (command.image.empty()) command.image = word;
+    else throw CliError("plan: one image at a time (use 'quadgrasp batch' for '" + word + "')");
+  }
+  if (command.image.empty()) throw CliError("plan: no image given (quadgrasp plan IMAGE.pgm)");
+  if (command.overlay_windows && command.overlay.empty())
+    throw CliError("plan: --overlay-windows needs --overlay OUT.ppm");
+  return true;
+}
+
+}  // namespace
+
+int run_plan(const std::vector<std::string>& words) {
+  PlanCommand command;
+  if (!parse(words, command)) return kExitGrasp;
+  const PlanSettings settings = command.settings.resolve();
+
+  FramePlanner planner;
+  host::FileCamera camera({command.image});
+  PlanRecord record;
+  planner.plan_next(camera, command.image, settings, record);
+  const PlanOutcome outcome = outcome_of(record);
+
+  // Pictures first: if one cannot be written that is the error to report, not the plan.
+  if (record.read) {
+    host::OverlayOptions overlay;
+    overlay.windows = command.overlay_windows;
+    if (!command.overlay.empty())
+      planner.write_overlay(command.overlay, record, settings.config.gripper, overlay);
+    if (!command.encoded.empty()) planner.write_encoded(command.encoded, record);
+  }
+  if (command.json) {
+    std::printf("%s\n", plan_json(record, settings.mm_per_px).c_str());
+  } else if (record.read) {
+    std::fputs(plan_summary(record, settings.mm_per_px).c_str(), stdout);
+  }
+  if (!record.read) std::fprintf(stderr, "quadgrasp: error: %s\n", record.read_error.c_str());
+  else if (outcome.exit_status == kExitBadInput)
+    std::fprintf(stderr, "quadgrasp: error: %s: %s\n", record.path.c_str(),
+                 status_message(record.result.status));
+  std::fflush(stdout);
+  return outcome.exit_status;
+}
+
+}  // namespace quadgrasp::cli

@@ -1,0 +1,175 @@
+#include "plan_settings.hpp"
+
+#include <algorithm>
+
+#include "cli_error.hpp"
+
+namespace quadgrasp::cli {
+namespace {
+
+struct Length {
+  double value = 0.0;
+  bool millimetres = false;
+  std::string written;  // "--max-opening 40mm" or "cell.conf:3: max-opening", for errors
+};
+
+struct Lengths {
+  std::optional<Length> max_opening, finger_width, finger_depth, clearance;
+};
+
+std::string name_of(const Setting& s) {
+  return s.origin.rfind("--", 0) == 0 ? s.origin : s.origin + ": " + s.key;
+}
+
+Length parse_length(const Setting& s, bool zero_allowed) {
+  std::string text = s.value;
+  Length length;
+  length.written = name_of(s) + " " + s.value;
+  auto ends_with = [&](const char* suffix) {
+    const std::size_t n = std::char_traits<char>::length(suffix);
+    return text.size() > n && text.compare(text.size() - n, n, suffix) == 0;
+  };
+  if (ends_with("mm")) {
+    length.millimetres = true;
+    text.resize(text.size() - 2);
+  } else if (ends_with("px")) {
+    text.resize(text.size() - 2);
+  }
+  try {
+    length.value = parse_number(name_of(s), text);
+  } catch (const CliError&) {
+    throw CliError(name_of(s) + ": '" + s.value +
+                   "' is not a length (pixels, e.g. 24 or 24px, or millimetres, e.g. 6mm)");
+  }
+  if (length.value < 0.0 || (!zero_allowed && length.value == 0.0))
+    throw CliError(name_of(s) + ": " + s.value + " must be " +
+                   (zero_allowed ? "zero or more" : "more than zero"));
+  return length;
+}
+
+Polarity parse_polarity(const Setting& s) {
+  if (s.value == "auto") return Polarity::Auto;
+  if (s.value == "brighter") return Polarity::PartBrighter;
+  if (s.value == "darker") return Polarity::PartDarker;
+  throw CliError(name_of(s) + ": '" + s.value + "' is not one of auto, brighter, darker");
+}
+
+void parse_threshold(const Setting& s, SegmentationConfig& segmentation) {
+  if (s.value == "otsu") {
+    segmentation.threshold_mode = ThresholdMode::Otsu;
+    return;
+  }
+  try {
+    segmentation.fixed_threshold =
+        static_cast<std::uint8_t>(parse_integer(name_of(s), s.value, 0, 254));
+  } catch (const CliError&) {
+    throw CliError(name_of(s) + ": '" + s.value + "' is not otsu or a grey level 0..254");
+  }
+  segmentation.threshold_mode = ThresholdMode::Fixed;
+}
+
+CostWeights parse_weights(const Setting& s) {
+  double w[3];
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t comma = s.value.find(',', start);
+    if ((i < 2) != (comma != std::string::npos))
+      throw CliError(name_of(s) + ": '" + s.value + "' is not three weights a,b,c");
+    const std::string part = s.value.substr(start, i < 2 ? comma - start : std::string::npos);
+    try {
+      w[i] = parse_number(name_of(s), part);
+    } catch (const CliError&) {
+      throw CliError(name_of(s) + ": '" + s.value + "' is not three weights a,b,c");
+    }
+    if (w[i] < 0.0) throw CliError(name_of(s) + ": weights must be zero or more");
+    start = comma + 1;
+  }
+  if (w[0] + w[1] + w[2] <= 0.0) throw CliError(name_of(s) + ": the weights are all zero");
+  CostWeights weights;
+  weights.curvature = float(w[0]);
+  weights.parallelism = float(w[1]);
+  weights.center_distance = float(w[2]);
+  return weights;
+}
+
+void apply(const Setting& s, PlanSettings& settings, Lengths& lengths) {
+  PlannerConfig& c = settings.config;
+  const std::string& k = s.key;
+  if (k == "max-opening") lengths.max_opening = parse_length(s, false);
+  else if (k == "finger-width") lengths.finger_width = parse_length(s, false);
+  else if (k == "finger-depth") lengths.finger_depth = parse_length(s, false);
+  else if (k == "clearance") lengths.clearance = parse_length(s, true);
+  else if (k == "threshold") parse_threshold(s, c.segmentation);
+  else if (k == "polarity") c.segmentation.polarity = parse_polarity(s);
+  else if (k == "weights") c.weights = parse_weights(s);
+  else if (k == "bound") {
+    const double bound = parse_number(name_of(s), s.value);
+    if (bound <= 0.0) throw CliError(name_of(s) + ": " + s.value + " must be more than zero");
+    c.acceptance_bound = float(bound);
+  } else if (k == "max-level") {
+    c.max_level = int(parse_integer(name_of(s), s.value, 1, kMaxLevels));
+  } else if (k == "alternatives") {
+    c.alternatives = int(parse_integer(name_of(s), s.value, 0, kMaxAlternatives));
+  } else if (k == "mm-per-px") {
+    settings.mm_per_px = parse_number(name_of(s), s.value);
+    if (settings.mm_per_px <= 0.0)
+      throw CliError(name_of(s) + ": " + s.value + " must be more than zero");
+  } else {
+    throw CliError(s.origin + ": unknown setting '" + k + "'");
+  }
+}
+
+float to_pixels(const std::optional<Length>& length, float fallback, double mm_per_px) {
+  if (!length) return fallback;
+  if (!length->millimetres) return float(length->value);
+  if (mm_per_px <= 0.0)
+    throw CliError(length->written + ": millimetres need the scale, --mm-per-px S");
+  return float(length->value / mm_per_px);
+}
+
+}  // namespace
+
+const std::vector<std::string>& planner_setting_keys() {
+  static const std::vector<std::string> keys = {
+      "max-opening", "finger-width", "finger-depth", "clearance",    "threshold",
+      "polarity",    "bound",        "weights",      "max-level",    "alternatives",
+      "mm-per-px"};
+  return keys;
+}
+
+bool PlanSettingsBuilder::take(const std::string& option, Arguments& arguments) {
+  if (option == "--config") {
+    config_path_ = arguments.value(option);
+    return true;
+  }
+  if (option == "--exhaustive") {
+    exhaustive_ = true;
+    return true;
+  }
+  const std::string key = option.rfind("--", 0) == 0 ? option.substr(2) : "";
+  const auto& keys = planner_setting_keys();
+  if (std::find(keys.begin(), keys.end(), key) == keys.end()) return false;
+  command_line_.push_back(Setting{key, arguments.value(option), option});
+  return true;
+}
+
+PlanSettings PlanSettingsBuilder::resolve() const {
+  PlanSettings settings;
+  settings.exhaustive = exhaustive_;
+  Lengths lengths;
+  if (!config_path_.empty())
+    for (const Setting& s : read_config_file(config_path_)) apply(s, settings, lengths);
+  for (const Setting& s : command_line_) apply(s, settings, lengths);
+  GripperModel& g = settings.config.gripper;
+  const double scale = settings.mm_per_px;
+  g.max_opening_px = to_pixels(lengths.max_opening, g.max_opening_px, scale);
+  g.finger_width_px = to_pixels(lengths.finger_width, g.finger_width_px, scale);
+  g.finger_depth_px = to_pixels(lengths.finger_depth, g.finger_depth_px, scale);
+  g.clearance_px = to_pixels(lengths.clearance, g.clearance_px, scale);
+  if (validate(settings.config) != Status::Ok)
+    throw CliError(std::string("the planner settings are invalid: ") +
+                   status_message(validate(settings.config)));
+  return settings;
+}
+
+}  // namespace quadgrasp::cli

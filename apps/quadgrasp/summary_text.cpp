@@ -1,0 +1,63 @@
+#include "summary_text.hpp"
+
+#include <cstdarg>
+#include <cstdio>
+
+#include "plan_outcome.hpp"
+
+namespace quadgrasp::cli {
+namespace {
+
+std::string format(const char* pattern, ...) __attribute__((format(printf, 1, 2)));
+
+std::string format(const char* pattern, ...) {
+  char text[512];
+  va_list args;
+  va_start(args, pattern);
+  std::vsnprintf(text, sizeof text, pattern, args);
+  va_end(args);
+  return text;
+}
+
+std::string grasp_lines(const Grasp& g, double mm_per_px) {
+  std::string out = format("grasp   p1 (%.2f, %.2f)  p2 (%.2f, %.2f)  centre (%.2f, %.2f)\n",
+                           g.p1.x, g.p1.y, g.p2.x, g.p2.y, g.center.x, g.center.y);
+  out += format("        width %.2f px", g.width_px);
+  if (mm_per_px > 0.0) out += format(" (%.2f mm)", g.width_px * mm_per_px);
+  out += format("  angle %.1f deg  level %d\n", g.angle_deg, g.level);
+  out += format("        cost %.3f = curvature %.3f, parallelism %.3f, centre distance %.3f\n",
+                g.cost, g.curvature, g.parallelism, g.center_distance);
+  return out;
+}
+
+}  // namespace
+
+std::string plan_summary(const PlanRecord& record, double mm_per_px) {
+  if (!record.read) return "error   " + record.read_error + "\n";
+  const PlanResult& r = record.result;
+  const PlanOutcome outcome = outcome_of(record);
+  std::string out = format("image   %s  %dx%d\n", record.path.c_str(), record.width, record.height);
+  if (r.status == Status::Ok) {
+    out += grasp_lines(r.grasp, mm_per_px);
+    if (r.alternative_count > 0)
+      out += format("        %d alternative%s (see --json)\n", r.alternative_count,
+                    r.alternative_count == 1 ? "" : "s");
+  } else {
+    out += format("%-7s %s\n", outcome.status, status_message(r.status));
+  }
+  if (r.part.area_px > 0) {
+    out += format("part    %u px, centroid (%.1f, %.1f), threshold %u, part %s, %d in view\n",
+                  r.part.area_px, r.part.centroid.x, r.part.centroid.y, r.part.threshold,
+                  r.part.part_darker ? "darker" : "brighter", r.part.parts_in_view);
+  }
+  const Rejections& x = r.rejected;
+  out += format("search  %d level%s, %u candidates; rejected: %u no opposite, %u too wide, "
+                "%u leave the part, %u outside the cone, %u over the bound, %u collide%s\n",
+                r.level, r.level == 1 ? "" : "s", r.candidates, x.no_opposite, x.too_wide,
+                x.leaves_part, x.outside_cone, x.over_bound, x.collision,
+                r.truncated ? " (capacity reached: some candidates not examined)" : "");
+  out += format("time    %.0f us\n", record.time_us);
+  return out;
+}
+
+}  // namespace quadgrasp::cli
