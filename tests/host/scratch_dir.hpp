@@ -1,5 +1,10 @@
 #pragma once
 // A fresh folder per test case (tests run in parallel), removed with everything in it.
+#include <dirent.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -34,15 +39,17 @@ inline std::string read_bytes(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// Names in a folder, for checking that nothing (no temporary file) was left behind.
+// Names in a folder, sorted, for checking that nothing (no temporary file) was left behind.
 inline std::vector<std::string> folder_entries(const std::string& folder) {
   std::vector<std::string> names;
-  std::string listing;
-  const std::string list_file = folder + ".listing";
-  std::system(("ls -A '" + folder + "' > '" + list_file + "' 2>/dev/null").c_str());
-  std::ifstream in(list_file);
-  for (std::string line; std::getline(in, line);) names.push_back(line);
-  std::remove(list_file.c_str());
+  if (DIR* dir = ::opendir(folder.c_str())) {
+    while (const dirent* entry = ::readdir(dir)) {
+      const std::string name = entry->d_name;
+      if (name != "." && name != "..") names.push_back(name);
+    }
+    ::closedir(dir);
+  }
+  std::sort(names.begin(), names.end());
   return names;
 }
 

@@ -1,0 +1,16 @@
+# End-to-end tests of the quadgrasp command line: the built binary on real images.
+if(TARGET quadgrasp_host AND TARGET quadgrasp)
+  add_executable(quadgrasp_cli_tests
+    cli_plan_test.cpp
+    cli_errors_test.cpp
+    cli_batch_test.cpp
+    cli_pick_test.cpp
+  )
+  target_link_libraries(quadgrasp_cli_tests PRIVATE quadgrasp_host quadgrasp_test_main)
+  target_include_directories(quadgrasp_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../host)
+  target_compile_definitions(quadgrasp_cli_tests PRIVATE
+    QUADGRASP_TEST_DATA="${QUADGRASP_TEST_DATA}"
+    QUADGRASP_CLI="$<TARGET_FILE:quadgrasp>")
+  add_dependencies(quadgrasp_cli_tests quadgrasp)
+  catch_discover_tests(quadgrasp_cli_tests)
+endif()
