@@ -25,7 +25,7 @@ CASES = [
     ("no-height", b"P5 10", "truncated header: the file ends before the height"),
     ("no-maxval", b"P5 10 10\n", "truncated header: the file ends before the maxval"),
     ("maxval-at-end", b"P5 2 1 255", "truncated header: the file ends after the maxval"),
-    ("comment-without-end", b"P5 # a comment that never ends", "the file ends before the width"),
+    ("comment-without-end", b"P5 # a comment that never ends", "truncated header: the file ends before the width"),
     ("comment-hides-maxval", b"P5 2 1 # 255\n\x01\x02",
      "bad header: byte 0x01 where the maxval should be"),
     ("width-zero", b"P5 0 10 255\n", "width 0 is invalid"),

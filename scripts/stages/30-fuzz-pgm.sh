@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Fuzzes the PGM reader with libFuzzer (clang, -fsanitize=fuzzer,address,undefined) for a
+# bounded time, FUZZ_SECONDS (default 60). Any crash, sanitizer report, leak or broken promise
+# of the reader fails the stage; the input that did it is kept in build-fuzz/findings/.
+set -eu
+. scripts/lib.sh
+need_packages clang libclang-rt-14-dev cmake
+build=${FUZZ_BUILD_DIR:-build-fuzz}
+seconds=${FUZZ_SECONDS:-60}
+cmake -S fuzz -B "$build" -DQUADGRASP_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_COMPILER=clang++ >/dev/null
+cmake --build "$build" -j"$(nproc)"
+# New inputs go to a scratch copy; the committed seeds stay as they are.
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cp fuzz/corpus/pgm/* "$work"/
+mkdir -p "$build/findings"
+"$build/pgm_reader_fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  -max_len=65536 -artifact_prefix="$build/findings/" -print_final_stats=1 "$work"
