@@ -208,3 +208,35 @@ TEST_CASE("--help, plan --help and --version", "[cli]") {
   CHECK(version.status == 0);
   CHECK(std::regex_match(version.out, std::regex("quadgrasp [0-9]+\\.[0-9]+\\.[0-9]+\n")));
 }
+
+TEST_CASE("the same image as 16-bit plain P2 from Netpbm plans to the same grasp",
+          "[cli][plan][netpbm]") {
+  if (!tool_exists("pamdepth") || !tool_exists("pnmtopnm")) {
+    WARN("SKIPPED: netpbm (pamdepth, pnmtopnm) is not installed");
+    return;
+  }
+  ScratchDir dir;
+  // A silhouette survives 8 -> 16 -> 8 bit exactly, so the planner must see the same frame.
+  const std::string image = data("images/opencv/detect_blob-c01.pgm");
+  REQUIRE(run("pamdepth 65535 " + quote(image) + " | pnmtopnm -plain > " +
+              quote(dir.file("plain16.pgm"))) == 0);
+  const Json a = parse_json(run_cli({"plan", image, "--json"}, dir).out);
+  const Json b = parse_json(run_cli({"plan", dir.file("plain16.pgm"), "--json"}, dir).out);
+  CHECK(a["status"].text == b["status"].text);
+  if (a["status"].text == "ok") {
+    for (const char* key : {"p1", "p2"}) {
+      CHECK(a["grasp"][key][0].number == b["grasp"][key][0].number);
+      CHECK(a["grasp"][key][1].number == b["grasp"][key][1].number);
+    }
+  }
+}
+
+TEST_CASE("a path with quotes and non-UTF-8 bytes still gives valid JSON", "[cli][plan]") {
+  ScratchDir dir;
+  const std::string odd = dir.file("a \"quoted\" \\ name \xff.pgm");
+  write_bytes(odd, read_bytes(data("images/skimage/coin-07.pgm")));
+  const CliRun r = run_cli({"plan", odd, "--json"}, dir);
+  const Json j = parse_json(r.out);
+  CHECK(j["image"]["path"].text.find("a \"quoted\" \\ name ") != std::string::npos);
+  CHECK(r.out.find("\xff") == std::string::npos);  // replaced by U+FFFD
+}
