@@ -5,8 +5,10 @@
 #include <cstdint>
 
 #include "quadgrasp/config.hpp"
+#include "quadgrasp/geometry.hpp"
 #include "quadgrasp/image_view.hpp"
 #include "quadgrasp/plan_result.hpp"
+#include "quadgrasp/surface_normal.hpp"
 
 namespace quadgrasp {
 
@@ -14,6 +16,7 @@ struct BoundaryPixel {
   std::uint16_t x;
   std::uint16_t y;
   std::uint8_t grey;  // orientation code, 1..254
+  bool sampled;       // already tried as a first contact in this plan
 };
 
 struct BoundaryList {
@@ -27,10 +30,13 @@ constexpr int kOrientationLevels = 254;  // grey 1..254
 std::uint8_t orientation_grey(float gx, float gy);
 // theta in [0, pi) that a grey level 1..254 stands for (its bin centre).
 float grey_orientation(std::uint8_t grey);
+// The unit vector (cos theta, sin theta) of that orientation, from a compile-time table.
+Point2f grey_direction(std::uint8_t grey);
 
 // A part pixel is on the boundary when one of its 4-neighbours is not part (or off-frame).
-// Writes `boundary_image` from `part_mask` (segmentation.hpp values) and lists the boundary.
-void encode_boundary(const ImageView& part_mask, const PartSummary& part,
+// Writes `boundary_image` from `part_mask` (segmentation.hpp values) and lists the boundary;
+// `bits` is scratch for the normals (surface_normal.hpp).
+void encode_boundary(const ImageView& part_mask, const PartSummary& part, PartBits& bits,
                      const MutableImageView& boundary_image, BoundaryList& boundary);
 
 }  // namespace quadgrasp

@@ -1,0 +1,153 @@
+#include "candidate_evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "quadgrasp/deterministic_math.hpp"
+#include "quadgrasp/finger_collision.hpp"
+#include "quadgrasp/grasp_cost.hpp"
+#include "quadgrasp/opposite_contact_search.hpp"
+
+namespace quadgrasp {
+namespace {
+
+// Alternatives closer than this to a chosen grasp, in both place and angle, are the same grasp
+// sampled twice and are skipped.
+constexpr float kDistinctAngleDeg = 15.0f;
+
+// Cost first, in steps of 0.01; within a step the narrower grasp first (a shorter lever and
+// less jaw travel: the paper's cost is silent on width, so a square's two axes would tie).
+bool cheaper(const Candidate& a, const Candidate& b) {
+  const float step_a = std::floor(a.cost * 100.0f), step_b = std::floor(b.cost * 100.0f);
+  if (step_a != step_b) return step_a < step_b;
+  if (a.contacts.width != b.contacts.width) return a.contacts.width < b.contacts.width;
+  if (a.cost != b.cost) return a.cost < b.cost;
+  if (a.contacts.p1.y != b.contacts.p1.y) return a.contacts.p1.y < b.contacts.p1.y;
+  return a.contacts.p1.x < b.contacts.p1.x;
+}
+
+Grasp to_grasp(const Candidate& c, int level) {
+  Grasp g;
+  g.p1 = c.contacts.p1;
+  g.p2 = c.contacts.p2;
+  g.center = 0.5f * (c.contacts.p1 + c.contacts.p2);
+  g.angle_deg = axis_angle_deg(c.contacts.axis);
+  g.width_px = c.contacts.width;
+  g.cost = c.cost;
+  g.curvature = c.curvature;
+  g.parallelism = c.parallelism;
+  g.center_distance = c.center_distance;
+  g.level = level;
+  return g;
+}
+
+}  // namespace
+
+CandidateEvaluation::CandidateEvaluation(const PlannerConfig& config, Workspace& workspace,
+                                         PlanResult& result)
+    : config_(config),
+      workspace_(workspace),
+      result_(result),
+      cone_rad_(friction_cone_rad(config)),
+      cone_limit_rad_(cone_rad_ - config.cone_margin_deg * static_cast<float>(kPi / 180.0)) {}
+
+void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, float spread_rad,
+                                   LevelStats& stats) {
+  ++stats.candidates;
+  ++result_.candidates;
+  Rejections& rejected = result_.rejected;
+  ContactPair contacts;
+  switch (find_opposite_contact(workspace_.boundary_image(), first_contact, config_.gripper.max_opening_px, contacts)) {
+    case ContactSearch::Found: break;
+    case ContactSearch::NoNormal: ++rejected.no_normal; return;
+    case ContactSearch::NoOpposite: ++rejected.no_opposite; return;
+    case ContactSearch::TooWide: ++rejected.too_wide; return;
+    case ContactSearch::LeavesPart: ++rejected.leaves_part; return;
+  }
+  float worst = worst_cone_angle(contacts);
+  if (worst > cone_limit_rad_ && tilt_axis(contacts)) worst = worst_cone_angle(contacts);
+  if (worst > cone_limit_rad_) {
+    ++rejected.outside_cone;
+    return;
+  }
+  Candidate c{contacts, 0, spread_rad / cone_rad_, worst / cone_rad_,
+              center_distance_feature(contacts.p1, contacts.axis, result_.part)};
+  c.cost = weighted_cost({c.curvature, c.parallelism, c.center_distance}, config_.weights);
+  if (c.cost > config_.acceptance_bound) {
+    ++rejected.over_bound;
+    return;
+  }
+  ++stats.acceptable;
+  if (workspace_.candidate_count >= kMaxCandidatesPerLevel) {
+    result_.truncated = true;
+    return;
+  }
+  workspace_.candidates[workspace_.candidate_count++] = c;
+}
+
+float CandidateEvaluation::worst_cone_angle(const ContactPair& c) const {
+  return std::max(angle_between(c.axis, c.normal1), angle_between(-1.0f * c.axis, c.normal2));
+}
+
+// Faces that are not parallel can still be grasped within both friction cones along the
+// bisector of their normals: one more march, only for contacts that fail along the normal.
+bool CandidateEvaluation::tilt_axis(ContactPair& contacts) const {
+  const Point2f sum = contacts.normal1 - contacts.normal2;
+  const float norm = length(sum);
+  if (norm < 1.0e-3f) return false;
+  const Point2f bisector = (1.0f / norm) * sum;
+  if (angle_between(bisector, contacts.normal1) > cone_limit_rad_) return false;
+  ContactPair tilted = contacts;
+  if (march_to_opposite(workspace_.boundary_image(), contacts.p1, bisector,
+                        config_.gripper.max_opening_px, tilted) != ContactSearch::Found)
+    return false;
+  contacts = tilted;
+  return true;
+}
+
+bool CandidateEvaluation::distinct_from_chosen(const ContactPair& contacts, int chosen) const {
+  const Point2f centre = 0.5f * (contacts.p1 + contacts.p2);
+  const float angle = axis_angle_deg(contacts.axis);
+  for (int k = 0; k < chosen; ++k) {
+    const Grasp& g = k == 0 ? result_.grasp : result_.alternatives[k - 1];
+    float angle_gap = std::fabs(angle - g.angle_deg);
+    if (angle_gap > 90.0f) angle_gap = 180.0f - angle_gap;
+    if (length(centre - g.center) < 0.5f * config_.gripper.finger_width_px &&
+        angle_gap < kDistinctAngleDeg)
+      return false;
+  }
+  return true;
+}
+
+bool CandidateEvaluation::select(int level, float best_cost) {
+  Candidate* first = workspace_.candidates;
+  Candidate* last = first + workspace_.candidate_count;
+  std::sort(first, last, cheaper);
+  workspace_.candidate_count = 0;
+  const ImageView mask = workspace_.part_mask();
+  int chosen = 0;
+  for (Candidate* c = first; c != last && chosen <= config_.alternatives; ++c) {
+    if (chosen == 0 && c->cost >= best_cost) break;  // an earlier level did better
+    if (!distinct_from_chosen(c->contacts, chosen)) continue;
+    if (fingers_collide(mask, c->contacts, config_)) {
+      ++result_.rejected.collision;
+      continue;
+    }
+    // The march steps half a pixel, so a hair-thin gap could hide between two steps.
+    if (segment_inside_fraction(workspace_.boundary_image(), c->contacts.p1, c->contacts.p2) <
+        kMinimumInsideShare) {
+      ++result_.rejected.leaves_part;
+      continue;
+    }
+    if (chosen == 0) {
+      result_.grasp = to_grasp(*c, level);
+      result_.alternative_count = 0;
+    } else {
+      result_.alternatives[result_.alternative_count++] = to_grasp(*c, level);
+    }
+    ++chosen;
+  }
+  return chosen > 0;
+}
+
+}  // namespace quadgrasp
