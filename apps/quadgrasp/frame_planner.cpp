@@ -10,6 +10,8 @@
 namespace quadgrasp::cli {
 
 FramePlanner::FramePlanner()
+    // Zeroed once (value-initialised): a plan on a part touching the frame border reads
+    // workspace bits it did not write (valgrind, clipped parts), so they must be defined.
     : workspace_(std::make_unique<Workspace>()), frame_pixels_(kMaxPixels) {}
 
 bool FramePlanner::plan_next(hal::Camera& camera, const std::string& path_for_errors,

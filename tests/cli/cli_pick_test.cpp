@@ -51,7 +51,7 @@ TEST_CASE("pick reports no part, a failed grasp and a refused opening", "[cli][p
   CHECK(stroke.out.find("result      fault: open refused (invalid argument)") != std::string::npos);
 }
 
-TEST_CASE("pick without a scale or a gripper is a usage error; --can is not built yet",
+TEST_CASE("pick without a scale or a gripper is a usage error and --can is not built yet",
           "[cli][pick]") {
   ScratchDir dir;
   const CliRun no_scale = run_cli({"pick", kImage, "--sim"}, dir);

@@ -130,7 +130,7 @@ TEST_CASE("the summary and the JSON tell the same outcome", "[cli][plan]") {
   }
 }
 
-TEST_CASE("--overlay and --encoded write pictures of the frame's size", "[cli][plan]") {
+TEST_CASE("plan writes overlay and encoded pictures of the frame size", "[cli][plan]") {
   ScratchDir dir;
   const std::string image = data("images/kimia99/fish-01.pgm");
   const CliRun r = run_cli({"plan", image, "--config", data("images/kimia99/gripper.conf"),
@@ -190,7 +190,7 @@ TEST_CASE("the command line overrides the config file", "[cli][plan]") {
   CHECK(parse_json(overridden.out)["status"].text == "ok");
 }
 
-TEST_CASE("--help, plan --help and --version", "[cli]") {
+TEST_CASE("help for every command and the version", "[cli]") {
   ScratchDir dir;
   const CliRun help = run_cli({"--help"}, dir);
   CHECK(help.status == 0);

@@ -129,7 +129,7 @@ TEST_CASE("quadtree windows appear only when asked for", "[overlay]") {
   CHECK(same(pixel(s.draw(with), 20, 15), Rgb{40, 40, 40}));  // inside the window: untouched
 }
 
-TEST_CASE("without a grasp only the part is drawn; without a plan only the frame", "[overlay]") {
+TEST_CASE("without a grasp only the part is drawn and without a plan only the frame", "[overlay]") {
   Scene s;
   s.result.status = Status::NoGrasp;
   const RgbImage no_grasp = s.draw();
