@@ -78,3 +78,21 @@ TEST_CASE("batch usage errors leave no output files", "[cli][batch]") {
   CHECK(unwritable.err.find(dir.file("x/o.csv") + ": cannot create") != std::string::npos);
   CHECK(folder_entries(dir.path()).empty());
 }
+
+TEST_CASE("batch gives each image the grasp plan gives it alone", "[cli][batch]") {
+  // One workspace serves the whole batch: nothing of one plan may leak into the next.
+  ScratchDir dir;
+  std::vector<std::string> args = {"batch", "--jsonl", dir.file("all.jsonl"), "--quiet"};
+  const auto images = bundled_images();
+  for (const BundledImage& image : images) args.push_back(image.path);
+  REQUIRE(run_cli(args, dir).status == 0);
+  const auto lines = CliRun::lines(read_bytes(dir.file("all.jsonl")));
+  REQUIRE(lines.size() == images.size());
+  const std::regex time(",\"time_us\":[0-9.]+");
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    INFO(images[i].path);
+    const CliRun alone = run_cli({"plan", images[i].path, "--json"}, dir);
+    CHECK(std::regex_replace(lines[i], time, "") ==
+          std::regex_replace(CliRun::lines(alone.out).at(0), time, ""));
+  }
+}

@@ -240,3 +240,20 @@ TEST_CASE("a path with quotes and non-UTF-8 bytes still gives valid JSON", "[cli
   CHECK(j["image"]["path"].text.find("a \"quoted\" \\ name ") != std::string::npos);
   CHECK(r.out.find("\xff") == std::string::npos);  // replaced by U+FFFD
 }
+
+TEST_CASE("no grasp and a clipped part are exit 1 with the status that says why", "[cli][plan]") {
+  ScratchDir dir;
+  // A half disc 194 px across: wider than the 160 px opening every way it could be held (the
+  // independent checker's exhaustive search finds no valid grasp on it either).
+  const CliRun disc = run_cli({"plan", data("images/mpeg7/hcircle-01.pgm"), "--json", "--config",
+                               data("images/mpeg7/gripper.conf")},
+                              dir);
+  CHECK(disc.status == 1);
+  CHECK(parse_json(disc.out)["status"].text == "no_grasp");
+  CHECK(parse_json(disc.out)["grasp"].is_null());
+  // The whole back-lit panel photo: its dark frame runs along every edge.
+  const CliRun panel = run_cli({"plan", data("images/opencv/pca_test1.pgm"), "--json"}, dir);
+  CHECK(panel.status == 1);
+  CHECK(parse_json(panel.out)["status"].text == "clipped");
+  CHECK(parse_json(panel.out)["grasp"].is_null());
+}
