@@ -96,3 +96,20 @@ TEST_CASE("batch gives each image the grasp plan gives it alone", "[cli][batch]"
           std::regex_replace(CliRun::lines(alone.out).at(0), time, ""));
   }
 }
+
+TEST_CASE("batch shows progress only when stderr is a terminal", "[cli][batch]") {
+  if (!tool_exists("script")) {
+    WARN("SKIPPED: 'script' (util-linux) is not installed to give batch a terminal");
+    return;
+  }
+  ScratchDir dir;
+  const std::string command = quote(QUADGRASP_CLI) + " batch " + quote(data("images/kimia99")) +
+                              " > " + quote(dir.file("summary.txt"));
+  REQUIRE(run("script -qec " + quote(command) + " " + quote(dir.file("terminal.txt")) +
+              " > /dev/null") == 0);
+  const std::string terminal = read_bytes(dir.file("terminal.txt"));
+  CHECK(terminal.find("1/3 ") != std::string::npos);
+  CHECK(terminal.find("3/3 ") != std::string::npos);
+  CHECK(terminal.find("tool-04.pgm") != std::string::npos);
+  CHECK(read_bytes(dir.file("summary.txt")).find("3 images: ") == 0);
+}
