@@ -15,7 +15,6 @@ add_executable(quadgrasp
   pick_command.cpp
   pick_sequence.cpp
   pick_over_can.cpp
-  gripper_text.cpp
 )
 target_link_libraries(quadgrasp PRIVATE quadgrasp_host quadgrasp_hal quadgrasp_core)
 target_compile_definitions(quadgrasp PRIVATE QUADGRASP_VERSION="${PROJECT_VERSION}")

@@ -7,7 +7,6 @@
 #include "cli_error.hpp"
 #include "commands.hpp"
 #include "frame_planner.hpp"
-#include "gripper_text.hpp"
 #include "help_text.hpp"
 #include "pick_over_can.hpp"
 #include "pick_sequence.hpp"
@@ -105,7 +104,7 @@ int print_pick_report(const PickReport& report, const std::vector<std::string>& 
   if (!report.failed_step.empty() || s.fault != hal::GripperFault::None) {
     std::printf("result      fault: %s (%s)\n",
                 report.failed_step.empty() ? "gripper" : report.failed_step.c_str(),
-                fault_text(s.fault));
+                hal::fault_name(s.fault));
     return kExitGripper;
   }
   switch (s.grasp) {
@@ -117,7 +116,7 @@ int print_pick_report(const PickReport& report, const std::vector<std::string>& 
       return kExitNoGrasp;
     default:
       std::printf("result      grasp %s at %.3f mm (the gripper log above says why)\n",
-                  outcome_text(s.grasp), s.width_mm);
+                  hal::outcome_name(s.grasp), s.width_mm);
       return kExitGripper;
   }
 }

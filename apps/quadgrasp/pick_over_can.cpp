@@ -1,9 +1,11 @@
 // ---------------------------------------------------------------------------------------------
-// THE PLACE FOR THE CAN GRIPPER. The SocketCAN port (ports/socketcan, another room) is not
-// built yet. When it is: open a SocketCAN transport on target.interface, make its CANopen
-// gripper for target.node, and drive it with run_pick_sequence(gripper, job, real_clock) where
-// real_clock sleeps ~1 ms and returns the monotonic time; then print the report the way
-// pick_command.cpp does for the simulated gripper (print_pick_report). Until then this refuses.
+// THE PLACE FOR THE CAN GRIPPER (owned by the SocketCAN port's author). ports/socketcan now has
+// socketcan::CanGripperSession (open(iface, MasterConfig{node...}, bring_up_timeout_ms),
+// gripper(), wait(timeout_ms), error()). Wiring it here: open the session on target.interface
+// for target.node (a failure is CliError(session.error())), run the same steps as the
+// simulated pick through run_pick_sequence(session.gripper(), job, clock) with a clock that
+// sleeps ~1 ms and returns monotonic time (or session.wait() per step), and print the report
+// as pick_command.cpp does. Until then this refuses with exit status 2.
 // ---------------------------------------------------------------------------------------------
 #include "pick_over_can.hpp"
 

@@ -48,7 +48,7 @@ TEST_CASE("pick reports no part, a failed grasp and a refused opening", "[cli][p
   const CliRun stroke =
       run_cli({"pick", kImage, "--mm-per-px", "0.25", "--sim", "--stroke", "2"}, dir);
   CHECK(stroke.status == 3);
-  CHECK(stroke.out.find("result      fault: open refused (invalid argument)") != std::string::npos);
+  CHECK(stroke.out.find("result      fault: open refused (invalid_argument)") != std::string::npos);
 }
 
 TEST_CASE("pick without a scale or a gripper is a usage error and --can is not built yet",

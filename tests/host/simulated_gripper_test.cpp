@@ -35,6 +35,15 @@ TEST_CASE("motion is refused before referencing", "[gripper]") {
   CHECK_FALSE(gripper.grasp(request(10)));
 }
 
+TEST_CASE("commands while homing are refused as busy", "[gripper]") {
+  SimulatedGripper gripper;
+  REQUIRE(gripper.reference());
+  gripper.step(1000);
+  CHECK_FALSE(gripper.move(10, 10));
+  CHECK(gripper.state().fault == hal::GripperFault::Busy);
+  CHECK(gripper.log().back().find("refused (busy)") != std::string::npos);
+}
+
 TEST_CASE("jaws travel at the commanded speed", "[gripper]") {
   std::uint64_t now;
   SimulatedGripper gripper = referenced_gripper(-1, now);
@@ -100,6 +109,7 @@ TEST_CASE("a close that outlasts its timeout fails where it is", "[gripper]") {
   REQUIRE(gripper.grasp(hal::GraspRequest{10, 20, 0.5f, 1, 1, 1000}));
   while (gripper.state().moving) gripper.step(now += 1000);
   CHECK(gripper.state().grasp == hal::GraspOutcome::Failed);
+  CHECK(gripper.state().fault == hal::GripperFault::MotionTimeout);
   CHECK(gripper.state().width_mm == Approx(60).margin(0.1));
   CHECK(gripper.log().back().find("timed out after 1000 ms") != std::string::npos);
 }

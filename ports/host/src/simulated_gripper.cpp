@@ -26,8 +26,7 @@ void SimulatedGripper::note(const std::string& line) {
 
 bool SimulatedGripper::refuse(hal::GripperFault fault, const std::string& command) {
   state_.fault = fault;
-  note(command + ": refused (" +
-       (fault == hal::GripperFault::NotReferenced ? "not referenced" : "invalid argument") + ")");
+  note(command + ": refused (" + hal::fault_name(fault) + ")");
   return false;
 }
 
@@ -59,6 +58,7 @@ bool SimulatedGripper::reference() {
 
 bool SimulatedGripper::move(float width_mm, float speed_mm_s) {
   const std::string command = format("move to %.2f mm at %.1f mm/s", width_mm, speed_mm_s);
+  if (action_ == Action::Referencing) return refuse(hal::GripperFault::Busy, command);
   if (!state_.referenced) return refuse(hal::GripperFault::NotReferenced, command);
   if (!valid_width(width_mm) || !valid_speed(speed_mm_s))
     return refuse(hal::GripperFault::InvalidArgument, command);
@@ -71,6 +71,7 @@ bool SimulatedGripper::move(float width_mm, float speed_mm_s) {
 
 bool SimulatedGripper::release(float width_mm, float speed_mm_s) {
   const std::string command = format("release to %.2f mm at %.1f mm/s", width_mm, speed_mm_s);
+  if (action_ == Action::Referencing) return refuse(hal::GripperFault::Busy, command);
   if (!state_.referenced) return refuse(hal::GripperFault::NotReferenced, command);
   if (!valid_width(width_mm) || !valid_speed(speed_mm_s))
     return refuse(hal::GripperFault::InvalidArgument, command);
@@ -86,6 +87,7 @@ bool SimulatedGripper::grasp(const hal::GraspRequest& request) {
       format("grasp width %.2f mm at %.1f mm/s", request.width_mm, request.speed_mm_s) +
       format(", accept -%.2f/+%.2f mm, timeout %.0f ms", request.epsilon_inner_mm,
              request.epsilon_outer_mm, request.timeout_ms);
+  if (action_ == Action::Referencing) return refuse(hal::GripperFault::Busy, command);
   if (!state_.referenced) return refuse(hal::GripperFault::NotReferenced, command);
   const bool valid = valid_width(request.width_mm) && valid_speed(request.speed_mm_s) &&
                      std::isfinite(request.epsilon_inner_mm) && request.epsilon_inner_mm >= 0 &&
@@ -151,6 +153,7 @@ hal::GripperState SimulatedGripper::step(std::uint64_t now_us) {
       action_ = Action::Idle;
       state_.moving = false;
       state_.grasp = hal::GraspOutcome::Failed;
+      state_.fault = hal::GripperFault::MotionTimeout;
       note(format("grasp failed: timed out after %.0f ms at %.2f mm", request_.timeout_ms,
                   state_.width_mm));
     }

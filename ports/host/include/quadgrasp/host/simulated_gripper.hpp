@@ -4,7 +4,8 @@
 // It keeps a log of every command, moves the jaws at the commanded speed as step() passes time
 // in, and judges a grasp the way libfranka's Gripper::grasp does: gripped when the jaws stop on
 // the part inside [width - epsilon_inner, width + epsilon_outer]; nothing between them when they
-// reach the closed end; failed when the close outlasts its timeout.
+// reach the closed end; failed (fault MotionTimeout) when the close outlasts its timeout.
+// Commands during homing are refused as Busy.
 #include <cstdint>
 #include <string>
 #include <vector>
