@@ -83,7 +83,7 @@ const char* const kPickHelp =
     "\n"
     "Gripper:\n"
     "  --sim               a simulated gripper (logs its commands, models jaw travel)\n"
-    "  --can IFACE --node N  a CANopen gripper on SocketCAN interface IFACE (not built yet)\n"
+    "  --can IFACE --node N  a CANopen CiA 402 gripper, node N, on SocketCAN interface IFACE\n"
     "  --speed MM/S        closing and opening speed (default 50)\n"
     "  --force F           force limit, share of the maximum 0..1 (default 0.5)\n"
     "  --epsilon MM        accepted deviation from the planned width, each way (default 1)\n"

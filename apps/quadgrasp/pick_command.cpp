@@ -98,29 +98,6 @@ void print_pose(const Grasp& g, double mm_per_px, const PickJob& job) {
               g.width_px, g.width_px * mm_per_px, job.approach_width_mm);
 }
 
-int print_pick_report(const PickReport& report, const std::vector<std::string>& log) {
-  for (const std::string& line : log) std::printf("  %s\n", line.c_str());
-  const hal::GripperState& s = report.state;
-  if (!report.failed_step.empty() || s.fault != hal::GripperFault::None) {
-    std::printf("result      fault: %s (%s)\n",
-                report.failed_step.empty() ? "gripper" : report.failed_step.c_str(),
-                hal::fault_name(s.fault));
-    return kExitGripper;
-  }
-  switch (s.grasp) {
-    case hal::GraspOutcome::Gripped:
-      std::printf("result      gripped at %.3f mm\n", s.width_mm);
-      return kExitGrasp;
-    case hal::GraspOutcome::NoPart:
-      std::printf("result      no part: the jaws closed on nothing\n");
-      return kExitNoGrasp;
-    default:
-      std::printf("result      grasp %s at %.3f mm (the gripper log above says why)\n",
-                  hal::outcome_name(s.grasp), s.width_mm);
-      return kExitGripper;
-  }
-}
-
 }  // namespace
 
 int run_pick(const std::vector<std::string>& words) {

@@ -1,5 +1,9 @@
 #include "pick_sequence.hpp"
 
+#include <cstdio>
+
+#include "cli_error.hpp"
+
 namespace quadgrasp::cli {
 namespace {
 
@@ -50,6 +54,29 @@ PickReport run_pick_sequence(hal::Gripper& gripper, const PickJob& job,
   }
   report.state = gripper.state();
   return report;
+}
+
+int print_pick_report(const PickReport& report, const std::vector<std::string>& log) {
+  for (const std::string& line : log) std::printf("  %s\n", line.c_str());
+  const hal::GripperState& s = report.state;
+  if (!report.failed_step.empty() || s.fault != hal::GripperFault::None) {
+    std::printf("result      fault: %s (%s)\n",
+                report.failed_step.empty() ? "gripper" : report.failed_step.c_str(),
+                hal::fault_name(s.fault));
+    return kExitGripper;
+  }
+  switch (s.grasp) {
+    case hal::GraspOutcome::Gripped:
+      std::printf("result      gripped at %.3f mm\n", s.width_mm);
+      return kExitGrasp;
+    case hal::GraspOutcome::NoPart:
+      std::printf("result      no part: the jaws closed on nothing\n");
+      return kExitNoGrasp;
+    default:
+      std::printf("result      grasp %s at %.3f mm (the gripper log above says why)\n",
+                  hal::outcome_name(s.grasp), s.width_mm);
+      return kExitGripper;
+  }
 }
 
 }  // namespace quadgrasp::cli

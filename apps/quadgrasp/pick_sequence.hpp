@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "quadgrasp/hal/gripper.hpp"
 
@@ -23,5 +24,9 @@ struct PickReport {
 // `next_time_us` returns the time for the next step() (it may sleep until then).
 PickReport run_pick_sequence(hal::Gripper& gripper, const PickJob& job,
                              const std::function<std::uint64_t()>& next_time_us);
+
+// Prints the gripper's log and the outcome; returns the exit status (0 gripped, 1 no part,
+// 3 a gripper fault).
+int print_pick_report(const PickReport& report, const std::vector<std::string>& log);
 
 }  // namespace quadgrasp::cli

@@ -51,7 +51,7 @@ TEST_CASE("pick reports no part, a failed grasp and a refused opening", "[cli][p
   CHECK(stroke.out.find("result      fault: open refused (invalid_argument)") != std::string::npos);
 }
 
-TEST_CASE("pick without a scale or a gripper is a usage error and --can is not built yet",
+TEST_CASE("pick without a scale or a gripper is a usage error; an unreachable CAN gripper is a fault",
           "[cli][pick]") {
   ScratchDir dir;
   const CliRun no_scale = run_cli({"pick", kImage, "--sim"}, dir);
@@ -61,10 +61,11 @@ TEST_CASE("pick without a scale or a gripper is a usage error and --can is not b
   CHECK(no_gripper.status == 2);
   CHECK(no_gripper.err_lines().size() == 1);
   CHECK(no_gripper.err.find("choose the gripper") != std::string::npos);
-  const CliRun can = run_cli({"pick", kImage, "--mm-per-px", "0.25", "--can", "vcan0", "--node", "5"}, dir);
-  CHECK(can.status == 2);
+  // No such interface here (or no CAN in the kernel at all): one line saying which, exit 3.
+  const CliRun can = run_cli({"pick", kImage, "--mm-per-px", "0.25", "--can", "qgtest9", "--node", "5"}, dir);
+  CHECK(can.status == 3);
   CHECK(can.err_lines().size() == 1);
-  CHECK(can.err.find("not built yet") != std::string::npos);
+  CHECK(can.err.find("cannot open CAN interface 'qgtest9'") != std::string::npos);
   const CliRun bad_node = run_cli({"pick", kImage, "--mm-per-px", "0.25", "--can", "vcan0", "--node", "200"}, dir);
   CHECK(bad_node.status == 2);
   CHECK(bad_node.err == "quadgrasp: error: --node: 200 is out of range (1..127)\n");
