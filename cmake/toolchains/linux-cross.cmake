@@ -15,8 +15,9 @@ set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 
 # Catch2 2.x is header-only and the same for every target, so the tests use the build machine's
-# copy (package catch2). Its include directory is /usr/include, which must not shadow the
-# target's own C library headers: docs/porting.md, "Test framework".
+# copy (package catch2), found outside the sysroot. Its headers are in /usr/include, which
+# Debian's cross compilers search last, after the target's own headers, and which CMake never
+# passes as -isystem (an implicit directory): no host header can shadow a target one.
 if(NOT DEFINED Catch2_DIR AND EXISTS /usr/lib/cmake/Catch2/Catch2Config.cmake)
   set(Catch2_DIR /usr/lib/cmake/Catch2 CACHE PATH "Catch2's CMake package (header-only, host copy)")
 endif()
