@@ -1,0 +1,111 @@
+// Same image, same grasp, bit for bit, on every target: replays the images of
+// tests/data/determinism and compares each plan with the record in expected_plans.txt, which
+// was written on x86-64. Runs natively and, in the aarch64 and armhf builds, under qemu-user.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "determinism_cases.hpp"
+#include "plan_record.hpp"
+
+using namespace quadgrasp::determinism;
+
+namespace {
+
+const std::string kImageDir = QUADGRASP_DETERMINISM_IMAGES;
+const std::string kExpectedFile = QUADGRASP_DETERMINISM_EXPECTED;
+
+std::map<std::string, std::string> expected_records() {
+  std::ifstream file(kExpectedFile);
+  INFO("reading " << kExpectedFile);
+  REQUIRE(file.good());
+  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  std::map<std::string, std::string> records;
+  for (RecordedPlan& record : parse_records(text)) records[record.key] = record.text;
+  return records;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// The first line where two records part, as one readable message.
+std::string first_difference(const std::string& expected, const std::string& actual) {
+  const std::vector<std::string> want = lines_of(expected);
+  const std::vector<std::string> got = lines_of(actual);
+  for (std::size_t i = 0; i < want.size() || i < got.size(); ++i) {
+    const std::string w = i < want.size() ? want[i] : "<no line>";
+    const std::string g = i < got.size() ? got[i] : "<no line>";
+    if (w != g) return "line " + std::to_string(i + 1) + "\n  expected: " + w + "\n  this run: " + g;
+  }
+  return "";
+}
+
+void check_configuration(const std::string& configuration) {
+  const std::map<std::string, std::string> expected = expected_records();
+  const std::vector<std::string> images = image_names(kImageDir);
+  REQUIRE_FALSE(images.empty());
+  for (const std::string& image : images) {
+    RecordedPlan plan;
+    const std::string error = record_case(kImageDir, image, configuration, plan);
+    INFO(image << " under " << configuration);
+    REQUIRE(error.empty());
+    const auto found = expected.find(plan.key);
+    if (found == expected.end()) {
+      FAIL_CHECK("no record '" << plan.key << "' in " << kExpectedFile << " (regenerate it: docs/determinism.md)");
+      continue;
+    }
+    const std::string difference = first_difference(found->second, plan.text);
+    if (!difference.empty()) FAIL_CHECK("plan differs from " << kExpectedFile << " at " << difference);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("determinism: early-stopping plans match the x86-64 record bit for bit", "[determinism]") {
+  check_configuration("early_stop");
+}
+
+TEST_CASE("determinism: all-level plans match the x86-64 record bit for bit", "[determinism]") {
+  check_configuration("all_levels");
+}
+
+TEST_CASE("determinism: exhaustive plans match the x86-64 record bit for bit", "[determinism]") {
+  check_configuration("exhaustive");
+}
+
+TEST_CASE("determinism: the record holds exactly the bundled images and configurations", "[determinism]") {
+  std::set<std::string> wanted;
+  for (const std::string& image : image_names(kImageDir)) {
+    for (const std::string& configuration : configuration_names()) wanted.insert(record_key(image, configuration));
+  }
+  std::set<std::string> recorded;
+  for (const auto& record : expected_records()) recorded.insert(record.first);
+  CHECK(recorded == wanted);
+}
+
+TEST_CASE("determinism: a one-ulp change of any float shows in the record", "[determinism]") {
+  quadgrasp::PlanResult result;
+  result.status = quadgrasp::Status::Ok;
+  result.grasp.cost = 0.25f;
+  result.part.centroid = {31.5f, 17.25f};
+  const std::string before = record_plan("a.pgm", "early_stop", result);
+
+  quadgrasp::PlanResult cost_nudged = result;
+  cost_nudged.grasp.cost = std::nextafter(0.25f, 1.0f);
+  CHECK(record_plan("a.pgm", "early_stop", cost_nudged) != before);
+
+  quadgrasp::PlanResult centroid_nudged = result;
+  centroid_nudged.part.centroid.y = std::nextafter(17.25f, 0.0f);
+  CHECK(record_plan("a.pgm", "early_stop", centroid_nudged) != before);
+
+  CHECK(record_plan("a.pgm", "early_stop", result) == before);
+}
