@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Cross builds for robot controllers (docs/porting.md): aarch64 and armhf Linux build
 # everything and run the whole test suite under qemu-user; the Cortex-M7 firmware must link
-# without a heap, and its sizes are printed. Release builds in their own trees (build-<preset>),
-# nothing shared with the host build.
+# without a heap (sizes printed), and on an emulated Cortex-M7 (qemu-system-arm, mps2-an500)
+# must print the plan the determinism test recorded on x86-64 for its frame, bit for bit.
+# Release builds in their own trees (build-<preset>), nothing shared with the host build.
 set -eu
 . scripts/lib.sh
-need_packages cmake catch2 qemu-user \
+need_packages cmake catch2 qemu-user qemu-system-arm \
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf \
   gcc-arm-none-eabi binutils-arm-none-eabi libstdc++-arm-none-eabi-newlib
 jobs=$(nproc)
@@ -20,16 +21,36 @@ done
 echo "--- cortex-m7: configure, build, check the image"
 cmake --preset cortex-m7 >/dev/null
 cmake --build --preset cortex-m7 -j"$jobs" >/dev/null
-elf=build-cortex-m7/ports/cortex-m7/quadgrasp-cortex-m7-example.elf
-[ -f "$elf" ] || { echo "error: $elf was not built" >&2; exit 1; }
-# The build checks this too; checked again here so CI says it in its own words.
-heap=$(arm-none-eabi-nm "$elf" | awk '{print $NF}' |
-       grep -E '^(_?_?malloc|_malloc_r|calloc|_calloc_r|realloc|_realloc_r|free|_free_r|_sbrk|_sbrk_r|_Zn[wa][jm].*|_Zd[la]Pv.*)$' || true)
-if [ -n "$heap" ]; then
-  echo "error: $elf pulls in the heap: $(echo $heap)" >&2
+images=build-cortex-m7/ports/cortex-m7
+for elf in "$images"/quadgrasp-cortex-m7-example.elf "$images"/quadgrasp-cortex-m7-emulator.elf; do
+  [ -f "$elf" ] || { echo "error: $elf was not built" >&2; exit 1; }
+  # The build checks this too; checked again here so CI says it in its own words.
+  heap=$(arm-none-eabi-nm "$elf" | awk '{print $NF}' |
+         grep -E '^(_?_?malloc|_malloc_r|calloc|_calloc_r|realloc|_realloc_r|free|_free_r|_sbrk|_sbrk_r|_Zn[wa][jm].*|_Zd[la]Pv.*)$' || true)
+  if [ -n "$heap" ]; then
+    echo "error: $elf pulls in the heap: $(echo $heap)" >&2
+    exit 1
+  fi
+  arm-none-eabi-nm -C "$elf" | grep -q 'quadgrasp::plan(' ||
+    { echo "error: $elf does not contain quadgrasp::plan" >&2; exit 1; }
+  echo "no malloc, _sbrk or operator new/delete in $elf"
+done
+arm-none-eabi-size "$images"/quadgrasp-cortex-m7-example.elf
+
+echo "--- cortex-m7: the firmware's plan on an emulated Cortex-M7 against the x86-64 record"
+printed="$images/emulator-plan.txt"
+expected="$images/emulator-plan.expected"
+rm -f "$printed"
+timeout 120 qemu-system-arm -M mps2-an500 -nographic -monitor none -serial none \
+  -semihosting-config enable=on,target=native,chardev=semihosting \
+  -chardev file,id=semihosting,path="$printed" \
+  -kernel "$images"/quadgrasp-cortex-m7-emulator.elf ||
+  { echo "error: the emulated firmware failed (exit status $?)" >&2; cat "$printed" >&2 || true; exit 1; }
+awk '/^plan cortex-m7-drawn-part cortex_m7_example$/ {keep = 1} keep {print} keep && /^end$/ {exit}' \
+  tests/determinism/expected_plans.txt > "$expected"
+[ -s "$expected" ] || { echo "error: no cortex-m7 record in tests/determinism/expected_plans.txt" >&2; exit 1; }
+if ! diff -u "$expected" "$printed"; then
+  echo "error: the Cortex-M7 plan differs from the x86-64 record (docs/determinism.md)" >&2
   exit 1
 fi
-echo "no malloc, _sbrk or operator new/delete in $elf"
-grep -q 'quadgrasp::plan(' <(arm-none-eabi-nm -C "$elf") ||
-  { echo "error: $elf does not contain quadgrasp::plan" >&2; exit 1; }
-arm-none-eabi-size "$elf"
+echo "the emulated Cortex-M7 plans its frame bit for bit as x86-64 does ($(wc -l < "$printed") lines)"

@@ -1,11 +1,16 @@
 # Determinism: the same image gives the same plan, bit for bit, on x86-64, aarch64 and armhf
 # (docs/determinism.md). The record is plain text; regenerate it on x86-64 with
 #   cmake --build build --target quadgrasp-determinism-regenerate
+# The record's text writer, the firmware's frame and its configuration come from the
+# Cortex-M7 port, so that Linux and the bare-metal image write and plan the very same thing.
+set(cortex_m7_port ${PROJECT_SOURCE_DIR}/ports/cortex-m7)
 add_library(quadgrasp_determinism_cases STATIC
   pgm_file.cpp
   plan_record.cpp
   determinism_cases.cpp
+  ${cortex_m7_port}/plan_text.cpp
 )
+target_include_directories(quadgrasp_determinism_cases PRIVATE ${cortex_m7_port})
 target_link_libraries(quadgrasp_determinism_cases PUBLIC quadgrasp_core)
 
 set(determinism_images ${QUADGRASP_TEST_DATA}/determinism)

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <memory>
 
+#include "drawn_part.hpp"
+#include "example_config.hpp"
 #include "pgm_file.hpp"
 #include "plan_record.hpp"
 #include "quadgrasp/planner.hpp"
@@ -77,6 +79,16 @@ std::string record_case(const std::string& image_dir, const std::string& image_n
   record.key = record_key(image_name, configuration_name);
   record.text = record_plan(image_name, configuration_name, result);
   return "";
+}
+
+void record_firmware_case(RecordedPlan& record) {
+  static constexpr cortex_m7::DrawnFrame kFrame = cortex_m7::draw_part();
+  const ImageView view{kFrame.pixels, cortex_m7::kDrawnWidth, cortex_m7::kDrawnHeight,
+                       cortex_m7::kDrawnWidth};
+  PlanResult result;
+  plan(view, cortex_m7::example_config(), shared_workspace(), result);
+  record.key = record_key(cortex_m7::kExampleImageName, cortex_m7::kExampleConfigurationName);
+  record.text = record_plan(cortex_m7::kExampleImageName, cortex_m7::kExampleConfigurationName, result);
 }
 
 std::vector<RecordedPlan> parse_records(const std::string& text) {

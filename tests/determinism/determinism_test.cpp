@@ -4,6 +4,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <random>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -82,11 +86,24 @@ TEST_CASE("determinism: exhaustive plans match the x86-64 record bit for bit", "
   check_configuration("exhaustive");
 }
 
+TEST_CASE("determinism: the Cortex-M7 example frame plans as recorded for the firmware", "[determinism]") {
+  RecordedPlan plan;
+  record_firmware_case(plan);
+  const std::map<std::string, std::string> expected = expected_records();
+  const auto found = expected.find(plan.key);
+  REQUIRE(found != expected.end());
+  const std::string difference = first_difference(found->second, plan.text);
+  if (!difference.empty()) FAIL("plan differs from " << kExpectedFile << " at " << difference);
+}
+
 TEST_CASE("determinism: the record holds exactly the bundled images and configurations", "[determinism]") {
   std::set<std::string> wanted;
   for (const std::string& image : image_names(kImageDir)) {
     for (const std::string& configuration : configuration_names()) wanted.insert(record_key(image, configuration));
   }
+  RecordedPlan firmware;
+  record_firmware_case(firmware);
+  wanted.insert(firmware.key);
   std::set<std::string> recorded;
   for (const auto& record : expected_records()) recorded.insert(record.first);
   CHECK(recorded == wanted);
@@ -108,4 +125,42 @@ TEST_CASE("determinism: a one-ulp change of any float shows in the record", "[de
   CHECK(record_plan("a.pgm", "early_stop", centroid_nudged) != before);
 
   CHECK(record_plan("a.pgm", "early_stop", result) == before);
+}
+
+// The record's hex floats are written without printf (the firmware has none); they must be
+// the text glibc's printf("%a") gives, or records from Linux and bare metal could not match.
+TEST_CASE("determinism: the record's hex floats are printf's %a", "[determinism]") {
+  auto printf_text = [](float value) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%a", static_cast<double>(value));
+    return std::string(text);
+  };
+  auto from_bits = [](std::uint32_t bits) {
+    float value;
+    std::memcpy(&value, &bits, sizeof value);
+    return value;
+  };
+  auto bits_of = [](float value) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &value, sizeof bits);
+    return bits;
+  };
+  const float special[] = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, 0.1f, 3.75f, 1e-40f, -1e-45f,
+                           from_bits(0x00000001u), from_bits(0x007FFFFFu), from_bits(0x00800000u),
+                           from_bits(0x7F7FFFFFu), 180.0f, 0.7f, 1e30f};
+  for (float value : special) {
+    INFO("float bits 0x" << std::hex << bits_of(value));
+    CHECK(hex_float_text(value) == printf_text(value));
+  }
+  std::mt19937 random(20000);  // fixed seed: the same patterns on every run
+  int mismatches = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const float value = from_bits(static_cast<std::uint32_t>(random()));
+    if (std::isnan(value) || std::isinf(value)) continue;
+    if (hex_float_text(value) != printf_text(value)) {
+      INFO("float bits 0x" << std::hex << bits_of(value));
+      if (++mismatches <= 5) CHECK(hex_float_text(value) == printf_text(value));
+    }
+  }
+  CHECK(mismatches == 0);
 }

@@ -1,7 +1,7 @@
 #pragma once
-// A plan written out in full as text, every float as a C99 hex float (%a), so that two
-// records are equal exactly when the plans are equal bit for bit. One line per fact, so a
-// drift shows as the first differing line.
+// The determinism record of one plan as a std::string. The text itself is written by the
+// Cortex-M7 port's libc-free writer (ports/cortex-m7/plan_text.hpp), so the bare-metal
+// firmware prints byte for byte the record this test compares.
 #include <string>
 
 #include "quadgrasp/plan_result.hpp"
@@ -14,5 +14,8 @@ std::string record_key(const std::string& image_name, const std::string& configu
 // The whole record: the key line, then the result, then a line "end".
 std::string record_plan(const std::string& image_name, const std::string& configuration_name,
                         const PlanResult& result);
+
+// The writer's hex float of `value`, for checking it against printf("%a").
+std::string hex_float_text(float value);
 
 }  // namespace quadgrasp::determinism

@@ -1,6 +1,6 @@
 // quadgrasp-determinism-record IMAGE_DIR > expected_plans.txt
-// Plans every image of IMAGE_DIR under every configuration of the determinism test and
-// writes the records to stdout. Exit status 0, or 1 with one line on stderr (bad usage,
+// Plans every image of IMAGE_DIR under every configuration of the determinism test, and the
+// Cortex-M7 example firmware's frame, and writes the records to stdout. Exit status 0, or 1 with one line on stderr (bad usage,
 // unreadable image). How and when to regenerate: docs/determinism.md.
 #include <cstdio>
 #include <string>
@@ -29,5 +29,8 @@ int main(int argc, char** argv) {
       std::fputs(plan.text.c_str(), stdout);
     }
   }
+  RecordedPlan firmware;
+  record_firmware_case(firmware);
+  std::fputs(firmware.text.c_str(), stdout);
   return 0;
 }
