@@ -1,0 +1,87 @@
+#include "quadgrasp/finger_collision.hpp"
+
+#include <cmath>
+
+#include "quadgrasp/segmentation.hpp"
+
+namespace quadgrasp {
+namespace {
+
+constexpr float kPixelMargin = 0.25f;  // px the region grows by, for partly covered pixels
+
+// A rectangle as two slabs: |(p - centre) . axis| <= half_extent, for both axes.
+struct Slab {
+  Point2f axis;
+  float centre;  // centre . axis
+  float half_extent;
+};
+
+// The x range (inclusive, may be empty) where a slab holds on row y.
+void narrow_to_slab(const Slab& slab, float y, float& x_low, float& x_high) {
+  const float rest = slab.centre - y * slab.axis.y;  // the slab for x * axis.x
+  if (slab.axis.x == 0.0f) {
+    if (std::fabs(rest) > slab.half_extent) x_low = 1.0f, x_high = 0.0f;
+    return;
+  }
+  float a = (rest - slab.half_extent) / slab.axis.x;
+  float b = (rest + slab.half_extent) / slab.axis.x;
+  if (a > b) {
+    const float swap = a;
+    a = b;
+    b = swap;
+  }
+  x_low = std::fmax(x_low, a);
+  x_high = std::fmin(x_high, b);
+}
+
+int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
+  if (y < 0 || y >= mask.height) return x1 - x0 + 1;
+  int hits = 0;
+  if (x0 < 0) hits += -x0, x0 = 0;
+  if (x1 >= mask.width) hits += x1 - mask.width + 1, x1 = mask.width - 1;
+  const std::uint8_t* row = mask.row(y);
+  for (int x = x0; x <= x1; ++x) hits += row[x] != kMaskBackground;
+  return hits;
+}
+
+}  // namespace
+
+int finger_hits(const ImageView& mask, Point2f contact, Point2f outward,
+                const PlannerConfig& config, int stop_after) {
+  const GripperModel& g = config.gripper;
+  const float near = config.contact_band_px - kPixelMargin;
+  const float far = g.finger_depth_px + g.clearance_px + kPixelMargin;
+  const Point2f sideways{-outward.y, outward.x};
+  const Point2f centre = contact + (0.5f * (near + far)) * outward;
+  const Slab along{outward, dot(centre, outward), 0.5f * (far - near)};
+  const Slab across{sideways, dot(centre, sideways), 0.5f * g.finger_width_px + kPixelMargin};
+  const float reach = 0.5f * (far - near) * std::fabs(outward.y) +
+                      across.half_extent * std::fabs(sideways.y);
+  int hits = 0;
+  for (int y = static_cast<int>(std::ceil(centre.y - reach));
+       y <= static_cast<int>(std::floor(centre.y + reach)); ++y) {
+    float x_low = -3.0e38f, x_high = 3.0e38f;
+    narrow_to_slab(along, float(y), x_low, x_high);
+    narrow_to_slab(across, float(y), x_low, x_high);
+    if (x_low > x_high) continue;
+    const int x0 = static_cast<int>(std::ceil(x_low)), x1 = static_cast<int>(std::floor(x_high));
+    if (x0 > x1) continue;
+    hits += hits_in_row(mask, y, x0, x1);
+    if (hits > stop_after) return hits;
+  }
+  return hits;
+}
+
+int allowed_finger_hits(const PlannerConfig& config) {
+  const GripperModel& g = config.gripper;
+  const float area = g.finger_width_px * (g.finger_depth_px - config.contact_band_px);
+  return area > 0.0f ? static_cast<int>(config.collision_tolerance * area) : 0;
+}
+
+bool fingers_collide(const ImageView& mask, const ContactPair& c, const PlannerConfig& config) {
+  const int allowed = allowed_finger_hits(config);
+  return finger_hits(mask, c.p1, -1.0f * c.axis, config, allowed) > allowed ||
+         finger_hits(mask, c.p2, c.axis, config, allowed) > allowed;
+}
+
+}  // namespace quadgrasp
