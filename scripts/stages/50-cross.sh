@@ -46,7 +46,7 @@ timeout 120 qemu-system-arm -M mps2-an500 -nographic -monitor none -serial none 
   -chardev file,id=semihosting,path="$printed" \
   -kernel "$images"/quadgrasp-cortex-m7-emulator.elf ||
   { echo "error: the emulated firmware failed (exit status $?)" >&2; cat "$printed" >&2 || true; exit 1; }
-awk '/^plan cortex-m7-drawn-part cortex_m7_example$/ {keep = 1} keep {print} keep && /^end$/ {exit}' \
+awk '/^plan / {keep = ($2 == "cortex-m7-drawn-part")} keep {print}' \
   tests/determinism/expected_plans.txt > "$expected"
 [ -s "$expected" ] || { echo "error: no cortex-m7 record in tests/determinism/expected_plans.txt" >&2; exit 1; }
 if ! diff -u "$expected" "$printed"; then

@@ -81,14 +81,20 @@ std::string record_case(const std::string& image_dir, const std::string& image_n
   return "";
 }
 
-void record_firmware_case(RecordedPlan& record) {
+std::vector<RecordedPlan> record_firmware_cases() {
   static constexpr cortex_m7::DrawnFrame kFrame = cortex_m7::draw_part();
   const ImageView view{kFrame.pixels, cortex_m7::kDrawnWidth, cortex_m7::kDrawnHeight,
                        cortex_m7::kDrawnWidth};
-  PlanResult result;
-  plan(view, cortex_m7::example_config(), shared_workspace(), result);
-  record.key = record_key(cortex_m7::kExampleImageName, cortex_m7::kExampleConfigurationName);
-  record.text = record_plan(cortex_m7::kExampleImageName, cortex_m7::kExampleConfigurationName, result);
+  std::vector<RecordedPlan> records;
+  auto record_one = [&](const PlannerConfig& config, const char* configuration_name) {
+    PlanResult result;
+    plan(view, config, shared_workspace(), result);
+    records.push_back({record_key(cortex_m7::kExampleImageName, configuration_name),
+                       record_plan(cortex_m7::kExampleImageName, configuration_name, result)});
+  };
+  record_one(cortex_m7::example_config(), cortex_m7::kExampleConfigurationName);
+  record_one(cortex_m7::all_levels_config(), cortex_m7::kAllLevelsConfigurationName);
+  return records;
 }
 
 std::vector<RecordedPlan> parse_records(const std::string& text) {

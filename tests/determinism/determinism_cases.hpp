@@ -22,9 +22,9 @@ std::vector<std::string> image_names(const std::string& image_dir);
 std::string record_case(const std::string& image_dir, const std::string& image_name,
                         const std::string& configuration_name, RecordedPlan& record);
 
-// Plans the Cortex-M7 example firmware's frame with its configuration (ports/cortex-m7): the
-// record the firmware, run on an emulated Cortex-M7, must print byte for byte.
-void record_firmware_case(RecordedPlan& record);
+// Plans the Cortex-M7 example firmware's frame with its two configurations (ports/cortex-m7):
+// the records the firmware, run on an emulated Cortex-M7, must print byte for byte.
+std::vector<RecordedPlan> record_firmware_cases();
 
 // Splits a file of records (expected_plans.txt) into its records, in file order.
 std::vector<RecordedPlan> parse_records(const std::string& text);

@@ -87,13 +87,14 @@ TEST_CASE("determinism: exhaustive plans match the x86-64 record bit for bit", "
 }
 
 TEST_CASE("determinism: the Cortex-M7 example frame plans as recorded for the firmware", "[determinism]") {
-  RecordedPlan plan;
-  record_firmware_case(plan);
   const std::map<std::string, std::string> expected = expected_records();
-  const auto found = expected.find(plan.key);
-  REQUIRE(found != expected.end());
-  const std::string difference = first_difference(found->second, plan.text);
-  if (!difference.empty()) FAIL("plan differs from " << kExpectedFile << " at " << difference);
+  for (const RecordedPlan& plan : record_firmware_cases()) {
+    INFO(plan.key);
+    const auto found = expected.find(plan.key);
+    REQUIRE(found != expected.end());
+    const std::string difference = first_difference(found->second, plan.text);
+    if (!difference.empty()) FAIL_CHECK("plan differs from " << kExpectedFile << " at " << difference);
+  }
 }
 
 TEST_CASE("determinism: the record holds exactly the bundled images and configurations", "[determinism]") {
@@ -101,9 +102,7 @@ TEST_CASE("determinism: the record holds exactly the bundled images and configur
   for (const std::string& image : image_names(kImageDir)) {
     for (const std::string& configuration : configuration_names()) wanted.insert(record_key(image, configuration));
   }
-  RecordedPlan firmware;
-  record_firmware_case(firmware);
-  wanted.insert(firmware.key);
+  for (const RecordedPlan& firmware : record_firmware_cases()) wanted.insert(firmware.key);
   std::set<std::string> recorded;
   for (const auto& record : expected_records()) recorded.insert(record.first);
   CHECK(recorded == wanted);

@@ -29,8 +29,6 @@ int main(int argc, char** argv) {
       std::fputs(plan.text.c_str(), stdout);
     }
   }
-  RecordedPlan firmware;
-  record_firmware_case(firmware);
-  std::fputs(firmware.text.c_str(), stdout);
+  for (const RecordedPlan& firmware : record_firmware_cases()) std::fputs(firmware.text.c_str(), stdout);
   return 0;
 }
