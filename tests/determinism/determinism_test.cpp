@@ -41,14 +41,29 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
-// The first line where two records part, as one readable message.
+std::vector<std::string> fields_of(const std::string& line) {
+  std::vector<std::string> fields;
+  std::istringstream in(line);
+  for (std::string field; in >> field;) fields.push_back(field);
+  return fields;
+}
+
+// Where two records part, as one readable message: the line, and in it the first field.
 std::string first_difference(const std::string& expected, const std::string& actual) {
   const std::vector<std::string> want = lines_of(expected);
   const std::vector<std::string> got = lines_of(actual);
   for (std::size_t i = 0; i < want.size() || i < got.size(); ++i) {
     const std::string w = i < want.size() ? want[i] : "<no line>";
     const std::string g = i < got.size() ? got[i] : "<no line>";
-    if (w != g) return "line " + std::to_string(i + 1) + "\n  expected: " + w + "\n  this run: " + g;
+    if (w == g) continue;
+    const std::vector<std::string> want_fields = fields_of(w);
+    const std::vector<std::string> got_fields = fields_of(g);
+    std::size_t f = 0;
+    while (f < want_fields.size() && f < got_fields.size() && want_fields[f] == got_fields[f]) ++f;
+    const std::string head = want_fields.empty() ? "" : want_fields[0];
+    return "line " + std::to_string(i + 1) + " (" + head + "): expected " +
+           (f < want_fields.size() ? want_fields[f] : "<nothing>") + ", this run " +
+           (f < got_fields.size() ? got_fields[f] : "<nothing>");
   }
   return "";
 }
