@@ -6,6 +6,7 @@ option(QUADGRASP_BUILD_PORTS "Build ports/ (host and SocketCAN) and the programs
 option(QUADGRASP_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(QUADGRASP_BUILD_BENCH "Build bench/" ON)
 option(QUADGRASP_BUILD_FIRMWARE "Build the bare-metal example firmware (ports/cortex-m7)" OFF)
+option(QUADGRASP_SANITIZE "Build everything with AddressSanitizer and UBSan (tests)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,6 +18,10 @@ endif()
 # Same image, same grasp on every target: no fused multiply-add contraction and no
 # fast-math anywhere (docs/determinism.md).
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math)
+if(QUADGRASP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(hal)
