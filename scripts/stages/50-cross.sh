@@ -11,12 +11,41 @@ need_packages cmake catch2 qemu-user qemu-system-arm \
   gcc-arm-none-eabi binutils-arm-none-eabi libstdc++-arm-none-eabi-newlib
 jobs=$(nproc)
 
+# The ARM program must answer as the host's does (stage 10 built it); time_us is a measurement.
+same_program_output() {
+  local preset=$1 emulator=$2 host_program="$HOST_BUILD_DIR/apps/quadgrasp/quadgrasp"
+  local program="build-$preset/apps/quadgrasp/quadgrasp" image status_host status_arm
+  if [ ! -f apps/CMakeLists.txt ]; then
+    echo "note: no apps/ in this tree, no quadgrasp program to compare"
+    return 0
+  fi
+  [ -x "$program" ] || { echo "error: $program was not built" >&2; return 1; }
+  if [ ! -x "$host_program" ]; then
+    echo "note: no host $host_program to compare the $preset program with"
+    return 0
+  fi
+  for image in tests/data/determinism/*.pgm; do
+    status_host=0; status_arm=0
+    "$host_program" plan "$image" --json > "build-$preset/host.json" || status_host=$?
+    $emulator "$program" plan "$image" --json > "build-$preset/arm.json" || status_arm=$?
+    if [ "$status_host" != "$status_arm" ] ||
+       ! diff <(sed 's/,"time_us":[0-9.e+-]*//' "build-$preset/host.json") \
+              <(sed 's/,"time_us":[0-9.e+-]*//' "build-$preset/arm.json") >/dev/null; then
+      echo "error: quadgrasp on $preset answers differently from the host on $image" >&2
+      return 1
+    fi
+  done
+  echo "quadgrasp on $preset under qemu answers as on the host for every tests/data/determinism image"
+}
+
 for preset in aarch64 armhf; do
   echo "--- $preset: configure, build, test under qemu-user"
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset" -j"$jobs" >/dev/null
   ctest --preset "$preset" -j"$jobs"
 done
+same_program_output aarch64 "qemu-aarch64 -L /usr/aarch64-linux-gnu"
+same_program_output armhf "qemu-arm -L /usr/arm-linux-gnueabihf"
 
 echo "--- cortex-m7: configure, build, check the image"
 cmake --preset cortex-m7 >/dev/null
