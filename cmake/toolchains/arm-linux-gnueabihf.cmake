@@ -6,4 +6,10 @@
 set(QUADGRASP_CROSS_TRIPLE arm-linux-gnueabihf)
 set(QUADGRASP_CROSS_QEMU qemu-arm)
 set(CMAKE_SYSTEM_PROCESSOR arm)
+# 64-bit file offsets and inode numbers in every file: otherwise readdir() and stat() fail with
+# EOVERFLOW on file systems with 64-bit inodes or directory offsets (XFS, btrfs, NFS, overlay
+# file systems of containers), which on a 32-bit board reads as an empty folder. qemu-arm on a
+# 64-bit host hits it on every file system, so the test suite catches a port that forgets it.
+set(CMAKE_C_FLAGS_INIT "-D_FILE_OFFSET_BITS=64")
+set(CMAKE_CXX_FLAGS_INIT "-D_FILE_OFFSET_BITS=64")
 include(${CMAKE_CURRENT_LIST_DIR}/linux-cross.cmake)
