@@ -10,6 +10,8 @@ set(CMAKE_SYSTEM_PROCESSOR arm)
 # EOVERFLOW on file systems with 64-bit inodes or directory offsets (XFS, btrfs, NFS, overlay
 # file systems of containers), which on a 32-bit board reads as an empty folder. qemu-arm on a
 # 64-bit host hits it on every file system, so the test suite catches a port that forgets it.
-set(CMAKE_C_FLAGS_INIT "-D_FILE_OFFSET_BITS=64")
-set(CMAKE_CXX_FLAGS_INIT "-D_FILE_OFFSET_BITS=64")
+# -Wno-psabi: GCC notes on every std::vector iterator that GCC 7.1 changed how armhf passes
+# such arguments; it concerns linking with objects built by GCC older than 7.1, not this build.
+set(CMAKE_C_FLAGS_INIT "-D_FILE_OFFSET_BITS=64 -Wno-psabi")
+set(CMAKE_CXX_FLAGS_INIT "-D_FILE_OFFSET_BITS=64 -Wno-psabi")
 include(${CMAKE_CURRENT_LIST_DIR}/linux-cross.cmake)
