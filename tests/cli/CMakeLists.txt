@@ -8,9 +8,17 @@ if(TARGET quadgrasp_host AND TARGET quadgrasp)
   )
   target_link_libraries(quadgrasp_cli_tests PRIVATE quadgrasp_host quadgrasp_test_main)
   target_include_directories(quadgrasp_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../host)
+  # Cross builds run the tests under qemu-user, which cannot start another foreign program
+  # itself: the tests put the emulator in front of the command line they run.
+  set(cli_launcher "")
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " cli_launcher)
+    string(APPEND cli_launcher " ")
+  endif()
   target_compile_definitions(quadgrasp_cli_tests PRIVATE
     QUADGRASP_TEST_DATA="${QUADGRASP_TEST_DATA}"
-    QUADGRASP_CLI="$<TARGET_FILE:quadgrasp>")
+    QUADGRASP_CLI="$<TARGET_FILE:quadgrasp>"
+    QUADGRASP_CLI_LAUNCHER="${cli_launcher}")
   add_dependencies(quadgrasp_cli_tests quadgrasp)
   catch_discover_tests(quadgrasp_cli_tests)
 endif()

@@ -35,7 +35,7 @@ inline std::string quote(const std::string& word) {
 }
 
 inline CliRun run_cli(const std::vector<std::string>& args, const ScratchDir& dir) {
-  std::string command = quote(QUADGRASP_CLI);
+  std::string command = QUADGRASP_CLI_LAUNCHER + quote(QUADGRASP_CLI);
   for (const std::string& a : args) command += " " + quote(a);
   const std::string out = dir.file(".stdout"), err = dir.file(".stderr");
   command += " > " + quote(out) + " 2> " + quote(err) + " < /dev/null";
