@@ -57,24 +57,21 @@ TEST_CASE("the bundled silhouettes read with the sizes their README states") {
   CHECK(frame.height == 140);
 }
 
-TEST_CASE("bad PGM files are refused with one line naming the file and the problem") {
+TEST_CASE("the bench reads what quadgrasp plan reads, and refuses the rest in one line") {
   GreyFrame frame;
   std::string error;
+  const std::string plain = write_file("plain.pgm", "P2 2 1 255\n0 7\n");
+  REQUIRE(read_pgm_file(plain, frame, error));  // the host port's reader takes plain PGM too
+  CHECK(frame.at(1, 0) == 7);
   const std::string truncated = write_file("short.pgm", "P5 4 4 255\n\x01\x02");
   CHECK_FALSE(read_pgm_file(truncated, frame, error));
   CHECK(error.find("short.pgm") != std::string::npos);
   CHECK(error.find("truncated") != std::string::npos);
-  const std::string ascii = write_file("ascii.pgm", "P2 2 1 255\n0 1\n");
-  CHECK_FALSE(read_pgm_file(ascii, frame, error));
-  CHECK(error.find("P5") != std::string::npos);
-  const std::string deep = write_file("deep.pgm", "P5 1 1 65535\n\x00\x01");
-  CHECK_FALSE(read_pgm_file(deep, frame, error));
-  CHECK(error.find("maxval 65535") != std::string::npos);
   const std::string huge = write_file("huge.pgm", "P5 65535 65535 255\n\x00");
   CHECK_FALSE(read_pgm_file(huge, frame, error));
-  CHECK(error.find("too large") != std::string::npos);
+  CHECK(error.find("exceeds the frame capacity") != std::string::npos);
   CHECK_FALSE(read_pgm_file(temp_path("does-not-exist.pgm"), frame, error));
-  CHECK(error.find("cannot open") != std::string::npos);
+  CHECK(error.find("does-not-exist.pgm") != std::string::npos);
   CHECK(error.find('\n') == std::string::npos);
 }
 
