@@ -16,16 +16,18 @@ catch_discover_tests(quadgrasp_bench_tests TEST_PREFIX "bench: ")
 
 # The program itself: its parseable plan line, and its documented exit statuses.
 set(bench_data ${CMAKE_CURRENT_SOURCE_DIR}/../data)
+# Cross builds run the bench under the emulator, passed to the script as one string.
+list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " bench_emulator)
 add_test(NAME "bench: plan prints one parseable line per image"
   COMMAND quadgrasp-bench plan ${bench_data}/hammer-11.pgm ${bench_data}/horseshoe-11.pgm --runs 20 --warmup 2)
 set_tests_properties("bench: plan prints one parseable line per image" PROPERTIES
   PASS_REGULAR_EXPRESSION "hammer-11.pgm median_us=[0-9.]+ p99_us=[0-9.]+ max_us=[0-9.]+ .*status=ok\nhorseshoe-11.pgm median_us=[0-9.]+ p99_us=[0-9.]+ max_us=[0-9.]+ ")
 add_test(NAME "bench: an unreadable image exits 1 naming the file"
-  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:quadgrasp-bench> -DEXPECTED_STATUS=1
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:quadgrasp-bench> "-DEMULATOR=${bench_emulator}" -DEXPECTED_STATUS=1
           -DEXPECTED_ERROR=no-such-file.pgm -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake
           -- plan no-such-file.pgm --runs 1)
 add_test(NAME "bench: an unknown option exits 2"
-  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:quadgrasp-bench> -DEXPECTED_STATUS=2
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:quadgrasp-bench> "-DEMULATOR=${bench_emulator}" -DEXPECTED_STATUS=2
           -DEXPECTED_ERROR=--frobnicate -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake
           -- memory --frobnicate 3)
 

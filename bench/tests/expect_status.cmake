@@ -1,4 +1,4 @@
-# Runs PROGRAM with the arguments after "--" and checks its exit status and that its one-line
+# Runs PROGRAM (under EMULATOR, if given) with the arguments after "--" and checks its exit status and that its one-line
 # error names EXPECTED_ERROR.
 set(args)
 set(after_separator FALSE)
@@ -9,7 +9,8 @@ foreach(i RANGE ${CMAKE_ARGC})
     set(after_separator TRUE)
   endif()
 endforeach()
-execute_process(COMMAND ${PROGRAM} ${args} RESULT_VARIABLE status ERROR_VARIABLE error
+separate_arguments(emulator UNIX_COMMAND "${EMULATOR}")  # empty unless cross-compiled
+execute_process(COMMAND ${emulator} ${PROGRAM} ${args} RESULT_VARIABLE status ERROR_VARIABLE error
                 OUTPUT_QUIET)
 if(NOT status EQUAL EXPECTED_STATUS)
   message(FATAL_ERROR "exit status ${status}, expected ${EXPECTED_STATUS}: ${error}")

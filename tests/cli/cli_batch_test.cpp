@@ -103,7 +103,8 @@ TEST_CASE("batch shows progress only when stderr is a terminal", "[cli][batch]")
     return;
   }
   ScratchDir dir;
-  const std::string command = quote(QUADGRASP_CLI) + " batch " + quote(data("images/kimia99")) +
+  const std::string command = QUADGRASP_CLI_LAUNCHER + quote(QUADGRASP_CLI) + " batch " +
+                              quote(data("images/kimia99")) +
                               " > " + quote(dir.file("summary.txt"));
   REQUIRE(run("script -qec " + quote(command) + " " + quote(dir.file("terminal.txt")) +
               " > /dev/null") == 0);

@@ -57,20 +57,17 @@ bool SimulatedGripper::reference() {
 }
 
 bool SimulatedGripper::move(float width_mm, float speed_mm_s) {
-  const std::string command = format("move to %.2f mm at %.1f mm/s", width_mm, speed_mm_s);
-  if (action_ == Action::Referencing) return refuse(hal::GripperFault::Busy, command);
-  if (!state_.referenced) return refuse(hal::GripperFault::NotReferenced, command);
-  if (!valid_width(width_mm) || !valid_speed(speed_mm_s))
-    return refuse(hal::GripperFault::InvalidArgument, command);
-  note(command);
-  state_.gripped = false;
-  state_.grasp = hal::GraspOutcome::None;
-  start(Action::Moving, width_mm, speed_mm_s);
-  return true;
+  return start_motion("move", width_mm, speed_mm_s);
 }
 
+// The simulated jaws hold nothing after a release, so it is a move under another name.
 bool SimulatedGripper::release(float width_mm, float speed_mm_s) {
-  const std::string command = format("release to %.2f mm at %.1f mm/s", width_mm, speed_mm_s);
+  return start_motion("release", width_mm, speed_mm_s);
+}
+
+bool SimulatedGripper::start_motion(const char* verb, float width_mm, float speed_mm_s) {
+  const std::string command =
+      std::string(verb) + format(" to %.2f mm at %.1f mm/s", width_mm, speed_mm_s);
   if (action_ == Action::Referencing) return refuse(hal::GripperFault::Busy, command);
   if (!state_.referenced) return refuse(hal::GripperFault::NotReferenced, command);
   if (!valid_width(width_mm) || !valid_speed(speed_mm_s))

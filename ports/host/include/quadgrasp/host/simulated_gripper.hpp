@@ -46,6 +46,7 @@ class SimulatedGripper final : public hal::Gripper {
   bool valid_width(float width_mm) const;
   bool valid_speed(float speed_mm_s) const;
   void start(Action action, float target_mm, float speed_mm_s);
+  bool start_motion(const char* verb, float width_mm, float speed_mm_s);
   void finish_grasp(float stopped_at_mm, bool on_part);
   void note(const std::string& line);
 
