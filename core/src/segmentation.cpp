@@ -52,7 +52,7 @@ struct Classifier {
 };
 
 // One row classified into 0 (background) / 1 (part) bytes: a branch-free loop the compiler
-// vectorises, so the run scan after it only looks for changes.
+// vectorises.
 void classify_row(const std::uint8_t* row, int width, Classifier c, std::uint8_t* out) {
   const std::uint8_t t = c.threshold;
   if (c.part_darker)
@@ -61,18 +61,38 @@ void classify_row(const std::uint8_t* row, int width, Classifier c, std::uint8_t
     for (int x = 0; x < width; ++x) out[x] = row[x] > t;
 }
 
-// The first x >= from where classes[x] != value, or width; skips eight equal bytes at a time.
-int next_change(const std::uint8_t* classes, int from, int width, std::uint8_t value) {
-  const std::uint64_t same = value ? 0x0101010101010101ull : 0;
-  int x = from;
-  while (x + 8 <= width) {
-    std::uint64_t word;
-    std::memcpy(&word, classes + x, 8);
-    if (word != same) break;
-    x += 8;
+// Eight class bytes (0/1) as eight bits, first byte lowest, by one multiply.
+std::uint64_t eight_bits(const std::uint8_t* classes) {
+  std::uint64_t word;
+  std::memcpy(&word, classes, 8);
+  return (word * 0x0102040810204080ull) >> 56;
+}
+
+// Calls emit(x0, x1) for each background run [x0, x1) of a classified row. The row is read 64
+// pixels a word and only the places where the class changes are visited, so a ragged row
+// costs per change, not per pixel, and no branch depends on a pixel.
+template <typename Emit>
+void background_runs(std::uint8_t* classes, int width, Emit emit) {
+  const int padded = (width + 64) & ~63;  // at least one pixel past the row
+  for (int x = width; x < padded; ++x) classes[x] = 1;  // past the row: part, ends a run
+  std::uint64_t previous = 1;  // left of the row: part, so a run may start at x = 0
+  int run_start = -1;
+  for (int base = 0; base < padded; base += 64) {
+    std::uint64_t bits = 0;
+    for (int k = 0; k < 8; ++k) bits |= eight_bits(classes + base + 8 * k) << (8 * k);
+    std::uint64_t changes = bits ^ ((bits << 1) | previous);
+    previous = bits >> 63;
+    while (changes) {
+      const int x = base + __builtin_ctzll(changes);
+      changes &= changes - 1;
+      if (run_start < 0) {
+        run_start = x;  // part -> background
+      } else {
+        emit(run_start, x);  // background -> part
+        run_start = -1;
+      }
+    }
   }
-  while (x < width && classes[x] == value) ++x;
-  return x;
 }
 
 // Four interleaved histograms, summed at the end, so consecutive equal pixels do not wait on
@@ -133,17 +153,11 @@ void label_background(const ImageView& image, Classifier c, RunTable& bg) {
   bg.count = 0;
   push_run(bg, 0, 0);  // the virtual "outside" run
   const int w = image.width, h = image.height;
-  std::uint8_t classes[kMaxWidth];
+  std::uint8_t classes[kMaxWidth + 64];
   for (int y = 0; y < h; ++y) {
     bg.row_begin[y] = bg.count;
     classify_row(image.row(y), w, c, classes);
-    int x = 0;
-    while (x < w) {
-      x = next_change(classes, x, w, 1);
-      const int start = x;
-      x = next_change(classes, x, w, 0);
-      if (x > start) push_run(bg, start, x);
-    }
+    background_runs(classes, w, [&bg](int x0, int x1) { push_run(bg, x0, x1); });
     bg.row_begin[y + 1] = bg.count;
     for (std::uint32_t r = bg.row_begin[y]; r < bg.row_begin[y + 1]; ++r) {
       const Run& run = bg.runs[r];

@@ -159,3 +159,15 @@ TEST_CASE("segmentation: the centroid and box of the part are exact") {
   CHECK(r.part.centroid.x == Approx(40.0));
   CHECK(r.part.centroid.y == Approx(19.5));
 }
+
+TEST_CASE("segmentation: rows of any width end their last background run at the border") {
+  for (int width : {63, 64, 65, 127, 128, 129, 640}) {
+    CAPTURE(width);
+    Canvas canvas(width, 40);
+    canvas.fill_rectangle(width / 2.0f, 20, 20, 10, 0);
+    const PlanResult r = plan_on(canvas);
+    CHECK(r.status == Status::Ok);
+    CHECK(r.part.area_px == 200);
+    CHECK(r.part.parts_in_view == 1);
+  }
+}
