@@ -102,6 +102,11 @@ TEST_CASE("batch shows progress only when stderr is a terminal", "[cli][batch]")
     WARN("SKIPPED: 'script' (util-linux) is not installed to give batch a terminal");
     return;
   }
+  // A chroot or container without /dev/pts has no terminals to give.
+  if (run("script -qec true /dev/null > /dev/null 2>&1") != 0) {
+    WARN("SKIPPED: script(1) cannot open a pseudo-terminal here (is /dev/pts mounted?)");
+    return;
+  }
   ScratchDir dir;
   const std::string command = QUADGRASP_CLI_LAUNCHER + quote(QUADGRASP_CLI) + " batch " +
                               quote(data("images/kimia99")) +
