@@ -91,4 +91,9 @@ inline hal::GraspRequest grasp_of(float width_mm, std::uint32_t timeout_ms = 500
   return hal::GraspRequest{width_mm, 40.0f, 0.5f, 1.0f, 1.0f, timeout_ms};
 }
 
+// Whether an error text names `part`.
+inline bool contains(const char* text, const char* part) {
+  return std::string(text).find(part) != std::string::npos;
+}
+
 }  // namespace quadgrasp::test

@@ -13,9 +13,7 @@ using hal::GripperFault;
 using test::BusBench;
 using test::grasp_of;
 
-namespace {
-bool contains(const char* text, const char* part) { return std::string(text).find(part) != std::string::npos; }
-}  // namespace
+using test::contains;
 
 TEST_CASE("bring-up reaches operation enabled and reports the jaw width", "[matrix]") {
   BusBench bench;

@@ -13,9 +13,7 @@ using hal::GripperFault;
 using test::BusBench;
 using test::grasp_of;
 
-namespace {
-bool contains(const char* text, const char* part) { return std::string(text).find(part) != std::string::npos; }
-}  // namespace
+using test::contains;
 
 TEST_CASE("a second session takes over a drive that still holds a part", "[matrix]") {
   gripper_sim::SimConfig sim;
