@@ -25,12 +25,7 @@ bool SdoClient::start_download(std::uint16_t index, std::uint8_t sub, std::uint3
                                CanFrame& request) {
   if (phase_ == Phase::Waiting || size < 1 || size > 4) return false;
   request = sdo_download_request(node_, index, sub, value, size);
-  result_ = SdoResult{};
-  result_.index = index;
-  result_.sub = sub;
-  upload_ = false;
-  deadline_us_ = now_us + timeout_us;
-  phase_ = Phase::Waiting;
+  begin_request(index, sub, false, now_us, timeout_us);
   return true;
 }
 
@@ -38,13 +33,18 @@ bool SdoClient::start_upload(std::uint16_t index, std::uint8_t sub, std::uint64_
                              std::uint32_t timeout_us, CanFrame& request) {
   if (phase_ == Phase::Waiting) return false;
   request = sdo_upload_request(node_, index, sub);
+  begin_request(index, sub, true, now_us, timeout_us);
+  return true;
+}
+
+void SdoClient::begin_request(std::uint16_t index, std::uint8_t sub, bool upload,
+                              std::uint64_t now_us, std::uint32_t timeout_us) {
   result_ = SdoResult{};
   result_.index = index;
   result_.sub = sub;
-  upload_ = true;
+  upload_ = upload;
   deadline_us_ = now_us + timeout_us;
   phase_ = Phase::Waiting;
-  return true;
 }
 
 bool SdoClient::on_response(const CanFrame& frame) {

@@ -59,6 +59,9 @@ class SdoClient {
   SdoResult take_result();
 
  private:
+  // The bookkeeping every request starts with: what it asks, its deadline, waiting.
+  void begin_request(std::uint16_t index, std::uint8_t sub, bool upload, std::uint64_t now_us,
+                     std::uint32_t timeout_us);
   enum class Phase : std::uint8_t { Idle, Waiting, Finished };
   void finish(SdoError error);
 
