@@ -25,6 +25,8 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(hal)
+# The CANopen master is OS-free: every build has it, the bare-metal firmware included.
+add_subdirectory(canopen)
 if(QUADGRASP_BUILD_PORTS)
   add_subdirectory(ports)
 endif()

@@ -1,36 +1,13 @@
-# ports/socketcan/: a CANopen (CiA 301 + CiA 402) master for one electric parallel gripper over
-# Linux SocketCAN, and a simulated gripper to try it against.
-#   quadgrasp_canopen     OS-free protocol: frames, SDO client, CiA 402, the hal::Gripper master
-#   quadgrasp_gripper_sim OS-free CiA 402 gripper simulator (tests, and the program below)
+# ports/socketcan/: the CANopen gripper master of canopen/ over Linux SocketCAN, and the programs
 #   quadgrasp_socketcan   Linux: fd / CAN_RAW transport, monotonic clock, CanGripperSession
-# The protocol code needs neither exceptions nor RTTI, and small targets want neither. A
-# sanitizer build (QUADGRASP_SANITIZE) keeps RTTI: UBSan's vptr check needs the typeinfo of
-# every polymorphic class the tests touch.
+#   quadgrasp-can-gripper drive a gripper from the shell
+#   quadgrasp-gripper-sim the simulated drive of canopen/sim on a (virtual) CAN bus
+# Linux binding of the CANopen master (canopen/): the transport, the clock, the session the
+# programs use, and the programs. The OS-free protocol and the simulated drive live in canopen/.
 set(no_rtti -fno-rtti)
 if(QUADGRASP_SANITIZE)
   set(no_rtti "")
 endif()
-
-add_library(quadgrasp_canopen STATIC
-  canopen/src/frames.cpp
-  canopen/src/texts.cpp
-  canopen/src/sdo_client.cpp
-  canopen/src/cia402.cpp
-  canopen/src/heartbeat_consumer.cpp
-  canopen/src/gripper_master.cpp
-  canopen/src/gripper_master_actions.cpp
-)
-target_include_directories(quadgrasp_canopen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/canopen/include)
-target_link_libraries(quadgrasp_canopen PUBLIC quadgrasp_hal)
-target_compile_options(quadgrasp_canopen PRIVATE -fno-exceptions ${no_rtti} -Werror)
-
-add_library(quadgrasp_gripper_sim STATIC
-  sim/src/cia402_gripper_sim.cpp
-  sim/src/sim_object_dictionary.cpp
-)
-target_include_directories(quadgrasp_gripper_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
-target_link_libraries(quadgrasp_gripper_sim PUBLIC quadgrasp_canopen)
-target_compile_options(quadgrasp_gripper_sim PRIVATE -fno-exceptions ${no_rtti} -Werror)
 
 add_library(quadgrasp_socketcan STATIC
   src/fd_can_transport.cpp
@@ -42,7 +19,7 @@ target_include_directories(quadgrasp_socketcan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(quadgrasp_socketcan PUBLIC quadgrasp_canopen)
 target_compile_options(quadgrasp_socketcan PRIVATE -fno-exceptions ${no_rtti} -Werror)
 
-add_executable(quadgrasp-gripper-sim sim/main.cpp)
+add_executable(quadgrasp-gripper-sim tools/gripper_sim_main.cpp)
 target_link_libraries(quadgrasp-gripper-sim PRIVATE quadgrasp_gripper_sim quadgrasp_socketcan)
 
 add_executable(quadgrasp-can-gripper tools/can_gripper_main.cpp)

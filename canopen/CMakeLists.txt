@@ -1,0 +1,33 @@
+# canopen/: an OS-free, allocation-free CANopen (CiA 301 + CiA 402) master for one electric
+# parallel gripper, and a simulated drive to run it against. It depends on hal/ only; a port
+# binds it to a bus (ports/socketcan on Linux, an in-memory transport in the firmware).
+#   quadgrasp_canopen     frames, SDO client, NMT, heartbeat, EMCY, CiA 402, the hal::Gripper master
+#   quadgrasp_gripper_sim a CiA 402 gripper simulator (tests, the simulator program, the firmware)
+# The protocol code needs neither exceptions nor RTTI, and small targets want neither. A
+# sanitizer build (QUADGRASP_SANITIZE) keeps RTTI: UBSan's vptr check needs the typeinfo of
+# every polymorphic class the tests touch.
+set(no_rtti -fno-rtti)
+if(QUADGRASP_SANITIZE)
+  set(no_rtti "")
+endif()
+
+add_library(quadgrasp_canopen STATIC
+  src/frames.cpp
+  src/texts.cpp
+  src/sdo_client.cpp
+  src/cia402.cpp
+  src/heartbeat_consumer.cpp
+  src/gripper_master.cpp
+  src/gripper_master_actions.cpp
+)
+target_include_directories(quadgrasp_canopen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(quadgrasp_canopen PUBLIC quadgrasp_hal)
+target_compile_options(quadgrasp_canopen PRIVATE -fno-exceptions ${no_rtti} -Werror)
+
+add_library(quadgrasp_gripper_sim STATIC
+  sim/src/cia402_gripper_sim.cpp
+  sim/src/sim_object_dictionary.cpp
+)
+target_include_directories(quadgrasp_gripper_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
+target_link_libraries(quadgrasp_gripper_sim PUBLIC quadgrasp_canopen)
+target_compile_options(quadgrasp_gripper_sim PRIVATE -fno-exceptions ${no_rtti} -Werror)
