@@ -86,6 +86,30 @@ bool GripperMaster::move(float width_mm, float speed_mm_s) {
 
 bool GripperMaster::release(float width_mm, float speed_mm_s) { return move(width_mm, speed_mm_s); }
 
+const char* exit_policy_name(ExitPolicy policy) { return policy == ExitPolicy::Hold ? "hold" : "release"; }
+
+bool GripperMaster::leave(ExitPolicy policy, float release_width_mm, float speed_mm_s) {
+  if (action_ != Action::Idle) {
+    state_.fault = GripperFault::Busy;
+    return false;
+  }
+  const bool open_first = policy == ExitPolicy::Release && state_.referenced;
+  if (open_first) {
+    // The opening is a move: checked, limited and timed like one.
+    if (!move(release_width_mm, speed_mm_s)) return false;
+  } else {
+    state_.fault = GripperFault::None;
+    error_[0] = '\0';
+  }
+  exit_policy_ = policy;
+  if (open_first) {
+    action_ = Action::Leave;
+  } else {
+    begin(Action::Leave, policy == ExitPolicy::Release ? Phase::LeaveDisable : Phase::LeaveAbortOption);
+  }
+  return true;
+}
+
 bool GripperMaster::grasp(const hal::GraspRequest& request) {
   if (!can_command()) return false;
   const bool width_ok = request.width_mm > config_.min_width_mm && request.width_mm <= config_.max_width_mm;
@@ -126,7 +150,26 @@ void GripperMaster::begin(Action action, Phase first) {
   next_poll_us_ = 0;
   target_reached_ = false;
   motion_clock_started_ = false;  // the time limit runs from the next step, not from a stale time
-  state_.moving = action == Action::Move || action == Action::Grasp;
+  state_.moving = in_motion();
+}
+
+bool GripperMaster::in_motion() const {
+  switch (phase_) {
+    case Phase::LeaveDisable:
+    case Phase::LeaveAbortOption:
+    case Phase::LeaveConsumerOff: return false;
+    default: return action_ == Action::Move || action_ == Action::Grasp || action_ == Action::Leave;
+  }
+}
+
+void GripperMaster::finish_leave() {
+  // The drive no longer watches us (or is disabled): our heartbeat may stop, and so does our
+  // watch on its heartbeat. A new session starts with reference().
+  producing_heartbeat_ = false;
+  drive_heartbeat_.disarm();
+  state_.referenced = false;
+  state_.moving = false;
+  action_ = Action::Idle;
 }
 
 hal::GripperState GripperMaster::step(std::uint64_t now_us) {

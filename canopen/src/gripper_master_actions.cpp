@@ -51,7 +51,7 @@ bool GripperMaster::read(std::uint16_t index, std::uint8_t sub, std::uint64_t no
 }
 
 void GripperMaster::drive_action(std::uint64_t now_us) {
-  const bool in_motion = action_ == Action::Move || action_ == Action::Grasp;
+  const bool in_motion = this->in_motion();
   if (in_motion && !motion_clock_started_) {
     phase_deadline_us_ = now_us + motion_limit_us_;
     motion_clock_started_ = true;
@@ -72,8 +72,10 @@ void GripperMaster::drive_action(std::uint64_t now_us) {
   if (sdo_.finished()) {
     const SdoResult result = sdo_.take_result();
     if (action_ == Action::Idle) return;
-    const bool optional_abort = phase_ == Phase::Configure && result.error == SdoError::Abort &&
-                                configuration_[configuration_next_].optional;
+    const bool optional_abort =
+        result.error == SdoError::Abort &&
+        ((phase_ == Phase::Configure && configuration_[configuration_next_].optional) ||
+         phase_ == Phase::LeaveAbortOption);
     if (result.error != SdoError::None && !optional_abort) {
       fail_sdo(result);
       return;
@@ -156,6 +158,9 @@ bool GripperMaster::issue(std::uint64_t now_us) {
       phase_ = Phase::TrackStatus;
       return false;
     case Phase::WriteHalt: return write(object::Controlword, 0, cw::EnableOperation | cw::Halt, 2, now_us);
+    case Phase::LeaveDisable: return write(object::Controlword, 0, cw::Shutdown, 2, now_us);
+    case Phase::LeaveAbortOption: return write(object::AbortConnectionOption, 0, 0, 2, now_us);  // no action
+    case Phase::LeaveConsumerOff: return write(0x1016, 1, 0, 4, now_us);  // consumer time 0: not watched
   }
   return true;
 }
@@ -237,6 +242,9 @@ void GripperMaster::on_sdo_done(const SdoResult& r, std::uint64_t now_us) {
       state_.moving = false;
       action_ = Action::Idle;
       return;
+    case Phase::LeaveDisable: phase_ = Phase::LeaveAbortOption; return;
+    case Phase::LeaveAbortOption: phase_ = Phase::LeaveConsumerOff; return;
+    case Phase::LeaveConsumerOff: finish_leave(); return;
     case Phase::ResetCommunication:
     case Phase::WaitBootUp:
     case Phase::NmtStart:
@@ -322,9 +330,8 @@ void GripperMaster::on_track_position(const SdoResult& r, std::uint64_t now_us) 
     still_since_us_ = now_us;
   }
   const bool settled = now_us - still_since_us_ >= config_.settle_ms * 1000ull;
-  if (action_ == Action::Move && target_reached_) {
-    state_.moving = false;
-    action_ = Action::Idle;
+  if (action_ != Action::Grasp && target_reached_) {
+    end_motion();
     return;
   }
   if (action_ == Action::Grasp) {
@@ -338,6 +345,15 @@ void GripperMaster::on_track_position(const SdoResult& r, std::uint64_t now_us) 
   }
   next_poll_us_ = now_us + config_.poll_interval_ms * 1000ull;
   phase_ = Phase::PollWait;
+}
+
+void GripperMaster::end_motion() {
+  state_.moving = false;
+  if (action_ == Action::Leave) {
+    phase_ = Phase::LeaveDisable;  // opened: now take the torque off
+    return;
+  }
+  action_ = Action::Idle;
 }
 
 void GripperMaster::finish_grasp(GraspOutcome outcome) {

@@ -11,6 +11,7 @@ if(TARGET quadgrasp_socketcan)
     test_random_frames.cpp
     test_fd_transport.cpp
     test_end_to_end.cpp
+    test_leave.cpp
   )
   target_link_libraries(socketcan_tests PRIVATE quadgrasp_socketcan quadgrasp_gripper_sim quadgrasp_test_main)
   find_package(Threads REQUIRED)

@@ -43,9 +43,34 @@ struct BusBench {
     }
     if (sim_powered) {
       sim.step(now_us);
-      while (sim.pop(frame)) sim_end.send(frame, 0);
+      while (sim.pop(frame)) {
+        sent_by_sim.push_back(candump_text(frame));
+        sim_end.send(frame, 0);
+      }
     }
     master->step(now_us);
+  }
+
+  // Bus time passes with the master no longer stepped (its process ended): only the drive runs.
+  void run_without_master(std::uint64_t ms) {
+    for (std::uint64_t i = 0; i < ms; ++i) {
+      now_us += 1000;
+      hal::CanFrame frame;
+      while (sim_end.receive(frame, 0) == hal::TransportStatus::Ok) sim.on_frame(frame, now_us);
+      sim.step(now_us);
+      while (sim.pop(frame)) {
+        sent_by_sim.push_back(candump_text(frame));
+        sim_end.send(frame, 0);
+      }
+    }
+  }
+
+  // The frames the master sent from index `from` of seen_by_sim on, without our heartbeat.
+  std::vector<std::string> master_requests_since(std::size_t from) const {
+    std::vector<std::string> out;
+    for (std::size_t i = from; i < seen_by_sim.size(); ++i)
+      if (seen_by_sim[i].rfind("77F#", 0) != 0) out.push_back(seen_by_sim[i]);
+    return out;
   }
 
   // Ticks until the master's action ends; returns the milliseconds it took (or limit_ms + 1).
@@ -84,8 +109,16 @@ struct BusBench {
   std::optional<canopen::GripperMaster> master;
   std::uint64_t now_us = 1000000;
   bool sim_powered = true;
-  std::vector<std::string> seen_by_sim;
+  std::vector<std::string> seen_by_sim;  // frames the master sent
+  std::vector<std::string> sent_by_sim;  // frames the drive sent
 };
+
+// Whether any frame in `frames` starts with `prefix` ("08C#3081": EMCY 0x8130).
+inline bool any_starts_with(const std::vector<std::string>& frames, const std::string& prefix) {
+  for (const std::string& f : frames)
+    if (f.rfind(prefix, 0) == 0) return true;
+  return false;
+}
 
 inline hal::GraspRequest grasp_of(float width_mm, std::uint32_t timeout_ms = 5000) {
   return hal::GraspRequest{width_mm, 40.0f, 0.5f, 1.0f, 1.0f, timeout_ms};

@@ -7,8 +7,18 @@
 // Bring-up (reference()): NMT reset communication, wait for boot-up, configure heartbeats,
 // abort-connection option, mode 1, profile velocity/acceleration, current limit, NMT start, then
 // walk the CiA 402 state machine to Operation Enabled reading the statusword after each step,
-// resetting faults a bounded number of times. Any later fault or lost heartbeat stops motion
-// commands until reference() runs bring-up again.
+// resetting faults a bounded number of times, then homing when `homing_method != 0`. Any later
+// fault or lost heartbeat stops motion commands until reference() runs bring-up again.
+//
+// Session contract (ports/socketcan CanGripperSession, the firmware's pick):
+//  - CanGripperSession::open() runs reference() to its end: after open() returns true the drive
+//    is up, homed (when configured) and referenced. Do not call reference() again on a healthy
+//    session; it is the recovery after a fault and restarts the whole bring-up (NMT reset
+//    communication included).
+//  - busy() is true from the moment an action (reference, move, grasp, release, stop, leave)
+//    is accepted until it has ended; the outcome is then in state() and error(). `moving` is
+//    only the jaws' motion: wait on busy(), never on `moving`.
+//  - leave() ends the session on purpose; see ExitPolicy.
 #include <cstdint>
 
 #include "quadgrasp/canopen/cia402.hpp"
@@ -19,6 +29,10 @@
 #include "quadgrasp/hal/gripper.hpp"
 
 namespace quadgrasp::canopen {
+
+// What becomes of the drive when the master ends the session on purpose (leave()).
+enum class ExitPolicy : std::uint8_t { Hold, Release };
+const char* exit_policy_name(ExitPolicy policy);  // "hold", "release"
 
 // Frames the master saw and did not use, for diagnostics.
 struct BusCounters {
@@ -39,6 +53,19 @@ class GripperMaster final : public hal::Gripper {
   bool grasp(const hal::GraspRequest& request) override;
   bool release(float width_mm, float speed_mm_s) override;
   void stop() override;
+  // Ends the session on purpose, as an action (busy() until done; the result is in state()):
+  //  Hold:    the jaws keep their position and grip force after the master goes away: the
+  //           drive's heartbeat consumer (0x1016) is switched off and the abort-connection
+  //           option (0x6007) set to "no action" BEFORE our heartbeat stops, so no quick stop
+  //           (EMCY 0x8130) follows; the drive stays Operation Enabled.
+  //  Release: opens to `release_width_mm`, then disables the drive (Shutdown, so it does not
+  //           hold torque), then switches the consumer off as above.
+  // Either way our own heartbeat may stop once leave() has finished.
+  // Refused (false, fault Busy) while another action runs: stop() it first. Release of a drive
+  // that is not referenced (after a fault) skips the opening and only disables. Once done, the
+  // master produces no heartbeat, watches none, and `referenced` is false: a new session starts
+  // with reference(). Faults on the way are reported like any other.
+  bool leave(ExitPolicy policy, float release_width_mm, float speed_mm_s);
   hal::GripperState step(std::uint64_t now_us) override;
   hal::GripperState state() const override { return state_; }
 
@@ -52,7 +79,7 @@ class GripperMaster final : public hal::Gripper {
   std::uint32_t wait_hint_us(std::uint64_t now_us) const;
 
  private:
-  enum class Action : std::uint8_t { Idle, BringUp, Move, Grasp, Stop };
+  enum class Action : std::uint8_t { Idle, BringUp, Move, Grasp, Stop, Leave };
   enum class Phase : std::uint8_t {
     ResetCommunication, WaitBootUp, Configure, ReadMode, WriteMode, VerifyMode, NmtStart, ReadStatus, ApplyControl,
     FaultResetLow, FaultResetHigh,
@@ -61,6 +88,7 @@ class GripperMaster final : public hal::Gripper {
     WriteCurrent, WriteVelocity, WriteTarget, WriteSetPoint, ReadAck, ClearSetPoint,
     PollWait, TrackStatus, TrackPosition,
     WriteHalt,
+    LeaveDisable, LeaveAbortOption, LeaveConsumerOff,
   };
   struct ConfigWrite {
     std::uint16_t index;
@@ -80,6 +108,9 @@ class GripperMaster final : public hal::Gripper {
   void fail(hal::GripperFault fault, std::uint32_t code, const char* format, ...);
   void fail_sdo(const SdoResult& result);
   bool can_command();
+  bool in_motion() const;
+  void end_motion();
+  void finish_leave();
   void begin(Action action, Phase first);
 
   // gripper_master_actions.cpp: the phase machine.
@@ -136,6 +167,7 @@ class GripperMaster final : public hal::Gripper {
   std::uint64_t still_since_us_ = 0;
   std::uint64_t motion_limit_us_ = 0;  // how long the move or grasp may take
   bool motion_clock_started_ = false;
+  ExitPolicy exit_policy_ = ExitPolicy::Hold;
 };
 
 }  // namespace quadgrasp::canopen
