@@ -38,6 +38,7 @@ const char* sdo_abort_text(std::uint32_t code) {
     case SdoAbortCode::CannotStore: return "data cannot be transferred or stored";
     case SdoAbortCode::LocalControl: return "data cannot be stored because of local control";
     case SdoAbortCode::DeviceState: return "not allowed in the present device state";
+    case SdoAbortCode::NoDataAvailable: return "no data available";
   }
   return "unknown abort code";
 }

@@ -12,6 +12,9 @@ if(TARGET quadgrasp_socketcan)
     test_fd_transport.cpp
     test_end_to_end.cpp
     test_leave.cpp
+    test_fault_handling.cpp
+    test_sdo_discipline.cpp
+    test_pp_handshake.cpp
   )
   target_link_libraries(socketcan_tests PRIVATE quadgrasp_socketcan quadgrasp_gripper_sim quadgrasp_test_main)
   find_package(Threads REQUIRED)

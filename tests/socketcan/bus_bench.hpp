@@ -39,6 +39,7 @@ struct BusBench {
     hal::CanFrame frame;
     while (sim_end.receive(frame, 0) == hal::TransportStatus::Ok) {
       seen_by_sim.push_back(candump_text(frame));
+      seen_at_us.push_back(now_us);
       if (sim_powered) sim.on_frame(frame, now_us);
     }
     if (sim_powered) {
@@ -110,6 +111,7 @@ struct BusBench {
   std::uint64_t now_us = 1000000;
   bool sim_powered = true;
   std::vector<std::string> seen_by_sim;  // frames the master sent
+  std::vector<std::uint64_t> seen_at_us; // when the drive received each of them
   std::vector<std::string> sent_by_sim;  // frames the drive sent
 };
 

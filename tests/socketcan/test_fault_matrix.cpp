@@ -2,6 +2,7 @@
 // at a time. Each case must end in its named error within its deadline (bus time), never hang.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 
@@ -307,4 +308,141 @@ TEST_CASE("the simulated drive stops when the master falls silent", "[matrix]") 
   const float width = bench.sim.width_mm();
   CHECK(width > 5.0f);
   CHECK(width < 70.0f);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Every fault leaves the drive safe. A move from 70 to 10 mm at 40 mm/s is hit at 50 mm; the
+// simulated jaws must stop within the stated distance of where they were when the fault came
+// (40 mm/s times the detection time, plus one poll), the master must have sent the configured
+// safe-state command (quick stop, controlword 0x0002) after the fault, and the fault must not
+// be reported before that command was on the bus.
+namespace {
+
+constexpr const char* kQuickStop = "60C#2B40600002000000";
+
+struct FaultWitness {
+  float width_at_fault = 0;
+  float width_after = 0;
+  std::vector<std::string> sent_after;  // candump text of the master's frames after the fault
+  bool safe_before_report = false;      // the quick stop was on the bus when the fault was reported
+  GripperFault fault = GripperFault::None;
+};
+
+template <class Inject>
+FaultWitness fault_mid_move(BusBench& bench, Inject inject) {
+  FaultWitness w;
+  REQUIRE(bench.bring_up());
+  REQUIRE(bench.master->move(10.0f, 40.0f));
+  while (bench.sim.width_mm() > 50.0f && bench.master->busy()) bench.tick();
+  w.width_at_fault = bench.sim.width_mm();
+  const std::size_t from = bench.seen_by_sim.size();
+  inject();
+  for (int i = 0; i < 2000 && bench.master->state().fault == GripperFault::None; ++i) bench.tick();
+  const std::vector<std::string> at_report = bench.master_requests_since(from);
+  w.safe_before_report = std::find(at_report.begin(), at_report.end(), kQuickStop) != at_report.end();
+  bench.run_until_idle();
+  bench.run_for(300);
+  w.width_after = bench.sim.width_mm();
+  w.sent_after = bench.master_requests_since(from);
+  w.fault = bench.master->state().fault;
+  return w;
+}
+
+void check_stopped(const FaultWitness& w, float within_mm) {
+  std::string evidence;
+  for (const std::string& f : w.sent_after) evidence += f + " ";
+  INFO("frames the master sent after the fault: " << evidence);
+  INFO("jaws at " << w.width_at_fault << " mm at the fault, " << w.width_after << " mm after");
+  CHECK(w.safe_before_report);
+  CHECK(std::find(w.sent_after.begin(), w.sent_after.end(), kQuickStop) != w.sent_after.end());
+  CHECK(std::fabs(w.width_after - w.width_at_fault) <= within_mm);
+}
+
+}  // namespace
+
+TEST_CASE("safe state: an EMCY from a drive that keeps running quick-stops it within 1 mm", "[matrix][safe]") {
+  BusBench bench;
+  const FaultWitness w = fault_mid_move(bench, [&] { bench.sim.send_emcy(0x4310, 0x09); });
+  check_stopped(w, 1.0f);
+  CHECK(w.fault == GripperFault::DeviceFault);
+  CHECK(bench.sim.drive_state() == canopen::cia402::DriveState::QuickStopActive);
+}
+
+TEST_CASE("safe state: an SDO abort mid-move stops the jaws within 1 mm", "[matrix][safe]") {
+  BusBench bench;
+  const FaultWitness w = fault_mid_move(bench, [&] { bench.sim.faults().abort_index = 0x6064; });
+  check_stopped(w, 1.0f);
+  CHECK(w.fault == GripperFault::Protocol);
+}
+
+TEST_CASE("safe state: an SDO timeout mid-move stops the jaws within 3 mm", "[matrix][safe]") {
+  BusBench bench;  // 50 ms without an answer at 40 mm/s is 2 mm, plus a poll
+  const FaultWitness w = fault_mid_move(bench, [&] {
+    bench.sim.faults().drop_answers_index = 0x6041;
+    bench.sim.faults().drop_answers_count = 1;
+  });
+  check_stopped(w, 3.0f);
+  CHECK(w.fault == GripperFault::CommTimeout);
+}
+
+TEST_CASE("safe state: a protocol error mid-move stops the jaws within 1 mm", "[matrix][safe]") {
+  BusBench bench;
+  const FaultWitness w = fault_mid_move(bench, [&] { bench.sim.faults().wrong_echo_index = 0x6041; });
+  check_stopped(w, 1.0f);
+  CHECK(w.fault == GripperFault::Protocol);
+}
+
+TEST_CASE("safe state: heartbeat loss mid-move stops the jaws within 9 mm", "[matrix][safe]") {
+  BusBench bench;  // the last beat up to 50 ms before the loss, then 150 ms of silence: 8 mm
+  const FaultWitness w = fault_mid_move(bench, [&] { bench.sim.faults().heartbeat_stops_when_moving = true; });
+  check_stopped(w, 9.0f);
+  CHECK(w.fault == GripperFault::CommLost);
+}
+
+TEST_CASE("safe state: bus-off mid-move stops the jaws within 1 mm once frames pass again", "[matrix][safe]") {
+  BusBench bench;
+  const FaultWitness w = fault_mid_move(bench, [&] {
+    struct can_frame error{};
+    error.can_id = CAN_ERR_FLAG | CAN_ERR_BUSOFF;
+    error.can_dlc = CAN_ERR_DLC;
+    bench.inject(error);
+  });
+  check_stopped(w, 1.0f);
+  CHECK(w.fault == GripperFault::BusOff);
+}
+
+TEST_CASE("safe state: a grasp that times out is quick-stopped where the time ran out", "[matrix][safe]") {
+  BusBench bench;
+  REQUIRE(bench.bring_up());
+  const std::size_t from = bench.seen_by_sim.size();
+  REQUIRE(bench.master->grasp(grasp_of(30.0f, 500)));  // 70 -> 0 mm at 40 mm/s needs 1.75 s
+  bench.run_until_idle();
+  CHECK(bench.master->state().fault == GripperFault::MotionTimeout);
+  const float at_timeout = bench.sim.width_mm();
+  bench.run_for(500);
+  CHECK(bench.sim.width_mm() == Approx(at_timeout).margin(0.05));
+  CHECK(at_timeout > 40.0f);
+  const std::vector<std::string> sent = bench.master_requests_since(from);
+  CHECK(std::find(sent.begin(), sent.end(), kQuickStop) != sent.end());
+}
+
+TEST_CASE("safe state: halt then disable, when configured", "[matrix][safe]") {
+  canopen::MasterConfig config;
+  config.safe_stop = canopen::SafeStop::HaltThenDisable;
+  BusBench bench({}, config);
+  REQUIRE(bench.bring_up());
+  REQUIRE(bench.master->move(10.0f, 40.0f));
+  while (bench.sim.width_mm() > 50.0f) bench.tick();
+  const float at_fault = bench.sim.width_mm();
+  const std::size_t from = bench.seen_by_sim.size();
+  bench.sim.send_emcy(0x4310, 0x09);
+  bench.run_until_idle();
+  bench.run_for(300);
+  CHECK(bench.master->state().fault == GripperFault::DeviceFault);
+  CHECK(bench.sim.width_mm() == Approx(at_fault).margin(1.0));
+  CHECK(bench.sim.drive_state() == canopen::cia402::DriveState::ReadyToSwitchOn);
+  const std::vector<std::string> sent = bench.master_requests_since(from);
+  const auto halt = std::find(sent.begin(), sent.end(), "60C#2B4060000F010000");
+  REQUIRE(halt != sent.end());
+  CHECK(std::find(halt, sent.end(), "60C#2B40600006000000") != sent.end());  // then Shutdown
 }

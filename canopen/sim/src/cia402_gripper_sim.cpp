@@ -19,7 +19,14 @@ Cia402GripperSim::Cia402GripperSim(const SimConfig& config) : config_(config) {
   target_physical_ = position_;
 }
 
-void Cia402GripperSim::power_on(std::uint64_t now_us) { boot(now_us, true); }
+void Cia402GripperSim::power_on(std::uint64_t now_us) {
+  error_history_count_ = 0;
+  boot(now_us, true);
+  if (faults_.boot_fault_resets > 0) {
+    fault_resets_left_ = faults_.boot_fault_resets;
+    enter_fault(faults_.boot_fault_code);
+  }
+}
 
 void Cia402GripperSim::boot(std::uint64_t now_us, bool reset_application) {
   last_step_us_ = now_us;
@@ -43,12 +50,10 @@ void Cia402GripperSim::boot(std::uint64_t now_us, bool reset_application) {
     homing_error_ = false;
     offset_ = config_.needs_homing ? -position_ : 0;
   }
+  mode_pending_ = false;
+  held_count_ = 0;
   push(canopen::heartbeat_frame(config_.node, NmtState::BootUp));
   nmt_ = NmtState::PreOperational;
-  if (reset_application && faults_.boot_fault_resets > 0) {
-    fault_resets_left_ = faults_.boot_fault_resets;
-    enter_fault(faults_.boot_fault_code);
-  }
 }
 
 void Cia402GripperSim::on_frame(const hal::CanFrame& frame, std::uint64_t now_us) {
@@ -70,13 +75,21 @@ void Cia402GripperSim::on_nmt(const hal::CanFrame& frame, std::uint64_t now_us) 
     case canopen::NmtCommand::Start: nmt_ = NmtState::Operational; break;
     case canopen::NmtCommand::Stop: nmt_ = NmtState::Stopped; break;
     case canopen::NmtCommand::EnterPreOperational: nmt_ = NmtState::PreOperational; break;
-    case canopen::NmtCommand::ResetNode: boot(now_us, true); break;
+    case canopen::NmtCommand::ResetNode:
+      boot(now_us, true);
+      if (faults_.boot_fault_resets > 0 && faults_.fault_survives_node_reset) {
+        fault_resets_left_ = faults_.boot_fault_resets;
+        enter_fault(faults_.boot_fault_code);
+      }
+      break;
     case canopen::NmtCommand::ResetCommunication: boot(now_us, false); break;
   }
 }
 
 void Cia402GripperSim::step(std::uint64_t now_us) {
   if (dead_) return;
+  apply_pending_mode(now_us);
+  release_late_answers(now_us);
   move_jaws(now_us);
   watch_master(now_us);
   if (dead_) return;
@@ -150,12 +163,43 @@ void Cia402GripperSim::watch_master(std::uint64_t now_us) {
   }
 }
 
+void Cia402GripperSim::apply_pending_mode(std::uint64_t now_us) {
+  if (!mode_pending_ || now_us < pending_mode_at_us_) return;
+  mode_ = pending_mode_;
+  mode_pending_ = false;
+}
+
+void Cia402GripperSim::hold_answer(const hal::CanFrame& answer, std::uint64_t release_us) {
+  if (held_count_ == sizeof held_ / sizeof held_[0]) {
+    ++dropped_;
+    return;
+  }
+  held_[held_count_++] = HeldAnswer{answer, release_us};
+}
+
+void Cia402GripperSim::release_late_answers(std::uint64_t now_us) {
+  std::uint8_t kept = 0;
+  for (std::uint8_t i = 0; i < held_count_; ++i) {
+    if (held_[i].release_us <= now_us) {
+      push(held_[i].frame);
+    } else {
+      held_[kept++] = held_[i];
+    }
+  }
+  held_count_ = kept;
+}
+
 void Cia402GripperSim::enter_fault(std::uint16_t emcy_code) {
   drive_ = DriveState::Fault;
   moving_ = false;
   velocity_ = 0;
   error_code_ = emcy_code;
-  error_register_ = 0x01;
+  // CiA 301 0x1001: bit 0 generic, plus the class bit of current (1), voltage (2), temperature (3).
+  const std::uint8_t kind = static_cast<std::uint8_t>(emcy_code >> 12);
+  error_register_ = static_cast<std::uint8_t>(0x01 | (kind == 2 ? 0x02 : kind == 3 ? 0x04 : kind == 4 ? 0x08 : 0));
+  for (int i = 3; i > 0; --i) error_history_[i] = error_history_[i - 1];
+  error_history_[0] = emcy_code;
+  if (error_history_count_ < 4) ++error_history_count_;
   canopen::Emcy emcy;
   emcy.error_code = emcy_code;
   emcy.error_register = error_register_;
@@ -163,6 +207,13 @@ void Cia402GripperSim::enter_fault(std::uint16_t emcy_code) {
 }
 
 void Cia402GripperSim::inject_fault(std::uint16_t emcy_code) { enter_fault(emcy_code); }
+
+void Cia402GripperSim::send_emcy(std::uint16_t emcy_code, std::uint8_t error_register) {
+  canopen::Emcy emcy;
+  emcy.error_code = emcy_code;
+  emcy.error_register = error_register;
+  push(canopen::emcy_frame(config_.node, emcy));
+}
 
 std::uint16_t Cia402GripperSim::statusword() const {
   std::uint16_t word = canopen::cia402::state_bits(drive_);

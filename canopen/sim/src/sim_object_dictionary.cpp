@@ -23,7 +23,8 @@ struct ObjectInfo {
 };
 
 constexpr ObjectInfo kObjects[] = {
-    {0x1000, 0, 4, false}, {0x1001, 0, 1, false}, {0x1016, 0, 1, false}, {0x1016, 1, 4, true},
+    {0x1000, 0, 4, false}, {0x1001, 0, 1, false}, {0x1003, 0, 1, true}, {0x1003, 1, 4, false},
+    {0x1003, 2, 4, false}, {0x1003, 3, 4, false}, {0x1003, 4, 4, false}, {0x1016, 0, 1, false}, {0x1016, 1, 4, true},
     {0x1017, 0, 2, true},  {0x6007, 0, 2, true},  {0x603F, 0, 2, false}, {0x6040, 0, 2, true},
     {0x6041, 0, 2, false}, {0x6060, 0, 1, true},  {0x6061, 0, 1, false}, {0x6064, 0, 4, false},
     {0x606C, 0, 4, false}, {0x6072, 0, 2, true},  {0x6073, 0, 2, true},  {0x6078, 0, 2, false}, {0x607A, 0, 4, true},
@@ -81,6 +82,24 @@ void Cia402GripperSim::on_sdo(const hal::CanFrame& frame, std::uint64_t now_us) 
     answer.dlc = 4;
     for (int i = 4; i < 8; ++i) answer.data[i] = 0;
   }
+  if (faults_.short_upload_index != 0 && request.index == faults_.short_upload_index &&
+      answer.data[0] == canopen::sdo_cs::upload_response(4)) {
+    answer.data[0] = canopen::sdo_cs::upload_response(2);
+    answer.data[6] = answer.data[7] = 0;
+  }
+  if (faults_.drop_answers_count > 0 && request.index == faults_.drop_answers_index) {
+    --faults_.drop_answers_count;
+    return;
+  }
+  if (faults_.late_answers_index != 0 && request.index == faults_.late_answers_index) {
+    faults_.late_answers_index = 0;  // once
+    hold_answer(answer, now_us + faults_.late_answer_ms * 1000ull);
+    return;
+  }
+  if (faults_.answer_delay_ms != 0) {
+    hold_answer(answer, now_us + faults_.answer_delay_ms * 1000ull);
+    return;
+  }
   push(answer);
 }
 
@@ -93,6 +112,10 @@ std::uint32_t Cia402GripperSim::read_object(std::uint16_t index, std::uint8_t su
   switch (index) {
     case 0x1000: value = 0x00020192; break;  // CiA 402 device, servo drive
     case 0x1001: value = error_register_; break;
+    case 0x1003:
+      if (sub > error_history_count_) return static_cast<std::uint32_t>(SdoAbortCode::NoDataAvailable);
+      value = sub == 0 ? error_history_count_ : error_history_[sub - 1];
+      break;
     case 0x1016: value = sub == 0 ? 1 : consumer_; break;
     case 0x1017: value = heartbeat_ms_; break;
     case 0x6007: value = static_cast<std::uint16_t>(abort_option_); break;
@@ -125,6 +148,10 @@ std::uint32_t Cia402GripperSim::write_object(std::uint16_t index, std::uint8_t s
   if (!info->writable) return static_cast<std::uint32_t>(SdoAbortCode::ReadOnly);
   if (size != info->size) return static_cast<std::uint32_t>(SdoAbortCode::TypeMismatch);
   switch (index) {
+    case 0x1003:
+      if (value != 0) return static_cast<std::uint32_t>(SdoAbortCode::InvalidValue);
+      error_history_count_ = 0;  // writing 0 clears the history
+      break;
     case 0x1016: consumer_ = value; master_seen_ = false; break;
     case 0x1017:
       heartbeat_ms_ = static_cast<std::uint16_t>(value);
@@ -141,7 +168,13 @@ std::uint32_t Cia402GripperSim::write_object(std::uint16_t index, std::uint8_t s
       if (mode != canopen::cia402::kModeProfilePosition && mode != canopen::cia402::kModeHoming)
         return static_cast<std::uint32_t>(SdoAbortCode::InvalidValue);
       if (moving_ && mode != mode_) return static_cast<std::uint32_t>(SdoAbortCode::DeviceState);
-      mode_ = mode;
+      if (faults_.mode_switch_delay_ms == 0) {
+        mode_ = mode;
+      } else {
+        pending_mode_ = mode;
+        pending_mode_at_us_ = now_us + faults_.mode_switch_delay_ms * 1000ull;
+        mode_pending_ = true;
+      }
       break;
     }
     case 0x6098: homing_method_ = static_cast<std::int8_t>(value); break;

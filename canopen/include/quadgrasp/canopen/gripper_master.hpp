@@ -42,6 +42,17 @@ struct BusCounters {
   std::uint32_t error_frames = 0;
   std::uint32_t error_passive = 0;
   std::uint32_t no_ack = 0;
+  std::uint32_t late_sdo = 0;      // answers to requests we had given up (timed out, abandoned)
+  std::uint32_t emcy_warnings = 0; // EMCY judged a warning (see warning())
+};
+
+// The drive's own account of a fault, read after the safe-state command.
+struct DriveDiagnosis {
+  bool read = false;                 // all of it was read (false: not attempted or unreachable)
+  std::uint16_t error_code = 0;      // 0x603F
+  std::uint8_t error_register = 0;   // 0x1001
+  std::uint8_t history_count = 0;    // 0x1003/0 (how many entries the drive has)
+  std::uint32_t history[2] = {};     // 0x1003/1, /2: the newest first
 };
 
 class GripperMaster final : public hal::Gripper {
@@ -74,6 +85,9 @@ class GripperMaster final : public hal::Gripper {
   // One line about the last fault or failed grasp ("" when none).
   const char* error() const { return error_; }
   const BusCounters& counters() const { return counters_; }
+  const DriveDiagnosis& diagnosis() const { return diagnosis_; }
+  // The last EMCY judged a warning ("" when none).
+  const char* warning() const { return warning_; }
   cia402::DriveState drive_state() const { return cia402::decode_state(statusword_); }
   // How long the caller may wait for frames before the next step is due.
   std::uint32_t wait_hint_us(std::uint64_t now_us) const;
@@ -135,7 +149,9 @@ class GripperMaster final : public hal::Gripper {
   HeartbeatConsumer drive_heartbeat_;
   hal::GripperState state_{};
   BusCounters counters_{};
-  char error_[160] = "";
+  char error_[320] = "";
+  char warning_[96] = "";
+  DriveDiagnosis diagnosis_{};
 
   Action action_ = Action::Idle;
   Phase phase_ = Phase::ReadStatus;

@@ -5,6 +5,12 @@
 
 namespace quadgrasp::canopen {
 
+// What the master commands first when it detects a fault (docs/canopen.md, "Safe state").
+enum class SafeStop : std::uint8_t {
+  QuickStop,        // controlword 0x0002: the drive ramps down on its quick-stop deceleration
+  HaltThenDisable,  // controlword 0x010F (halt), stopped, then 0x0006 (Shutdown): no torque
+};
+
 struct MasterConfig {
   std::uint8_t node = 12;          // the drive's node id, 1..127
   std::uint8_t master_node = 0x7F; // the id our own heartbeat is produced under (0x700 + id)
@@ -36,6 +42,7 @@ struct MasterConfig {
   bool reset_communication = true;   // NMT reset communication first, then wait for boot-up
   std::uint32_t boot_timeout_ms = 1000;
   std::uint8_t fault_reset_tries = 3;
+  std::uint32_t fault_reset_wait_ms = 100;  // between a fault reset and the next look at the drive
   std::uint8_t max_enable_steps = 16;  // statusword reads on the way to Operation Enabled
   std::uint32_t poll_interval_ms = 5;  // statusword / position polling during motion
   std::uint32_t ack_timeout_ms = 200;  // set-point acknowledge after a new set-point
@@ -47,6 +54,11 @@ struct MasterConfig {
   float still_mm = 0.05f;
   std::uint32_t settle_ms = 50;
   float closed_tolerance_mm = 0.5f;
+
+  // Faults.
+  SafeStop safe_stop = SafeStop::QuickStop;
+  std::uint32_t safe_stop_timeout_ms = 500;  // HaltThenDisable: longest wait for "stopped"
+  bool emcy_warnings_fatal = false;  // EMCY with error register 0, or a CAN warning code
 };
 
 // Null when the configuration is usable, else a phrase naming the bad field.

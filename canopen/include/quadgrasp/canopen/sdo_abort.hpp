@@ -26,6 +26,7 @@ enum class SdoAbortCode : std::uint32_t {
   CannotStore = 0x08000020,
   LocalControl = 0x08000021,
   DeviceState = 0x08000022,
+  NoDataAvailable = 0x08000024,
 };
 
 // A short phrase for a person ("object does not exist"); "unknown abort code" for the rest.

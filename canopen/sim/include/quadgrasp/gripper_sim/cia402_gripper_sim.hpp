@@ -36,6 +36,14 @@ struct SimFaults {
   std::uint8_t boot_fault_resets = 0;  // boot in Fault; this many resets fail (255: all do)
   std::uint16_t boot_fault_code = 0x7300;
   std::uint16_t emcy_during_move = 0;  // enter Fault with this EMCY code 1 mm into a move
+  bool fault_survives_node_reset = true;  // the boot fault comes back after NMT reset node
+  std::uint16_t drop_answers_index = 0;   // the next drop_answers_count answers for it are lost
+  std::uint8_t drop_answers_count = 0;
+  std::uint16_t late_answers_index = 0;   // answers for this object leave late_answer_ms late
+  std::uint32_t late_answer_ms = 0;
+  std::uint32_t answer_delay_ms = 0;      // every SDO answer leaves this late (a slow drive)
+  std::uint16_t short_upload_index = 0;   // uploads of this object answer 2 bytes (low half)
+  std::uint32_t mode_switch_delay_ms = 0; // a written 0x6060 takes effect (and shows in 0x6061) this late
 };
 
 class Cia402GripperSim {
@@ -53,6 +61,9 @@ class Cia402GripperSim {
   bool pop(hal::CanFrame& frame);
   // Enters Fault now and announces it by EMCY.
   void inject_fault(std::uint16_t emcy_code);
+  // Sends an EMCY and changes nothing else: a drive announcing a condition while it keeps
+  // running (a warning with register 0, or a drive whose fault reaction is left to the master).
+  void send_emcy(std::uint16_t emcy_code, std::uint8_t error_register);
 
   float width_mm() const { return static_cast<float>(position_) / config_.counts_per_mm; }
   std::uint16_t statusword() const;
@@ -69,6 +80,9 @@ class Cia402GripperSim {
   void move_jaws(std::uint64_t now_us);
   void watch_master(std::uint64_t now_us);
   void enter_fault(std::uint16_t emcy_code);
+  void apply_pending_mode(std::uint64_t now_us);
+  void release_late_answers(std::uint64_t now_us);
+  void hold_answer(const hal::CanFrame& answer, std::uint64_t release_us);
   // sim_object_dictionary.cpp
   void on_sdo(const hal::CanFrame& frame, std::uint64_t now_us);
   std::uint32_t read_object(std::uint16_t index, std::uint8_t sub, std::uint32_t& value, std::uint8_t& size) const;
@@ -100,8 +114,19 @@ class Cia402GripperSim {
   std::int16_t abort_option_ = 1;           // 0x6007
   std::uint16_t error_code_ = 0;            // 0x603F
   std::uint8_t error_register_ = 0;         // 0x1001
+  std::uint32_t error_history_[4] = {};     // 0x1003/1.. newest first
+  std::uint8_t error_history_count_ = 0;    // 0x1003/0
   std::uint16_t controlword_ = 0;           // 0x6040
   std::int8_t mode_ = 0;                    // 0x6060 / 0x6061
+  std::int8_t pending_mode_ = 0;            // written, not yet in effect (mode_switch_delay_ms)
+  std::uint64_t pending_mode_at_us_ = 0;
+  bool mode_pending_ = false;
+  struct HeldAnswer {
+    hal::CanFrame frame;
+    std::uint64_t release_us;
+  };
+  HeldAnswer held_[8] = {};                 // answers held back (answer_delay_ms, late_answers_index)
+  std::uint8_t held_count_ = 0;
   std::int32_t position_ = 0;               // 0x6064
   std::int32_t velocity_ = 0;               // 0x606C
   std::uint16_t max_current_ = 1000;        // 0x6073

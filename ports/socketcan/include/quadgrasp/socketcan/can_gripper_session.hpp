@@ -39,7 +39,7 @@ class CanGripperSession {
   FdCanTransport transport_;
   MonotonicClock clock_;
   std::optional<canopen::GripperMaster> master_;
-  char error_[200] = "";
+  char error_[400] = "";
 };
 
 }  // namespace quadgrasp::socketcan
