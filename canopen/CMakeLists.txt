@@ -17,8 +17,15 @@ add_library(quadgrasp_canopen STATIC
   src/sdo_client.cpp
   src/cia402.cpp
   src/heartbeat_consumer.cpp
+  src/emcy.cpp
   src/gripper_master.cpp
-  src/gripper_master_actions.cpp
+  src/master_bus.cpp
+  src/master_bring_up.cpp
+  src/master_homing.cpp
+  src/master_motion.cpp
+  src/master_safety.cpp
+  src/master_exit.cpp
+  src/master_config.cpp
 )
 target_include_directories(quadgrasp_canopen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(quadgrasp_canopen PUBLIC quadgrasp_hal)

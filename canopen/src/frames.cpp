@@ -86,6 +86,12 @@ CanFrame sdo_abort_frame(std::uint8_t node, std::uint16_t index, std::uint8_t su
   return frame;
 }
 
+CanFrame sdo_abort_request(std::uint8_t node, std::uint16_t index, std::uint8_t sub, std::uint32_t abort_code) {
+  CanFrame frame = sdo_frame(sdo_request_cob_id(node), sdo_cs::Abort, index, sub);
+  write_u32_le(&frame.data[4], abort_code);
+  return frame;
+}
+
 CanFrame emcy_frame(std::uint8_t node, const Emcy& emcy) {
   CanFrame frame;
   frame.id = emcy_cob_id(node);

@@ -54,6 +54,9 @@ const char* emcy_code_text(std::uint16_t code) {
     case emcy_code::Sensor: return "sensor error";
     case emcy_code::HeartbeatError: return "life guard or heartbeat error";
     case emcy_code::FollowingError: return "following error";
+    case emcy_code::CanOverrun: return "CAN overrun";
+    case emcy_code::CanErrorPassive: return "CAN in error passive mode";
+    case emcy_code::CanRecoveredFromBusOff: return "CAN recovered from bus-off";
     default: return "device-specific error";
   }
 }

@@ -1,10 +1,6 @@
-# Tests of the SocketCAN port: codec, SDO client, CiA 402 table, fd transport, and the fault
-# matrix of the real master against the real simulator over socketpair(AF_UNIX, SOCK_SEQPACKET).
+# Tests of the SocketCAN port: the fd transport, and the fault matrix of the real master against the real simulator over socketpair(AF_UNIX, SOCK_SEQPACKET).
 if(TARGET quadgrasp_socketcan)
   add_executable(socketcan_tests
-    test_frames.cpp
-    test_sdo_client.cpp
-    test_cia402.cpp
     test_fault_matrix.cpp
     test_homing.cpp
     test_motion.cpp
@@ -16,6 +12,8 @@ if(TARGET quadgrasp_socketcan)
     test_sdo_discipline.cpp
     test_pp_handshake.cpp
   )
+  # candump_text.hpp, the frames-as-text helper, lives with the OS-free tests.
+  target_include_directories(socketcan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../canopen)
   target_link_libraries(socketcan_tests PRIVATE quadgrasp_socketcan quadgrasp_gripper_sim quadgrasp_test_main)
   find_package(Threads REQUIRED)
   target_link_libraries(socketcan_tests PRIVATE Threads::Threads)

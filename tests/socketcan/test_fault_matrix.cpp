@@ -33,6 +33,7 @@ TEST_CASE("bring-up puts the documented frames on the bus, in order", "[matrix]"
     if (f.rfind("77F#", 0) != 0) requests.push_back(f);  // leave out our periodic heartbeat
   const std::vector<std::string> expected = {
       "000#820C",              // reset communication
+      "60C#4000100000000000",  // device type: must be a CiA 402 drive
       "60C#2B17100032000000",  // drive heartbeat every 50 ms
       "60C#23161001FA007F00",  // drive watches node 0x7F, 250 ms
       "60C#2B07600003000000",  // on loss of us: quick stop
@@ -72,7 +73,7 @@ TEST_CASE("no SDO answer: the first request times out at its deadline", "[matrix
   const std::uint64_t took = bench.run_until_idle();
   CHECK(bench.master->state().fault == GripperFault::CommTimeout);
   CHECK(took <= bench.master_config.sdo_timeout_ms + 10);
-  CHECK(contains(bench.master->error(), "no SDO answer for 0x1017/00"));
+  CHECK(contains(bench.master->error(), "no SDO answer for 0x1000/00"));
 }
 
 TEST_CASE("SDO abort: named with its code and object", "[matrix]") {
@@ -121,7 +122,7 @@ TEST_CASE("fault bit at bring-up: reset once, then enabled", "[matrix]") {
   CHECK(bench.master->state().fault == GripperFault::None);
 }
 
-TEST_CASE("fault bit that never clears: bounded tries, then device fault", "[matrix]") {
+TEST_CASE("fault bit that never clears: bounded tries, a node reset, bounded tries, then device fault", "[matrix]") {
   BusBench bench;
   bench.sim.faults().boot_fault_resets = 255;
   bench.sim.faults().boot_fault_code = 0x4310;
@@ -129,7 +130,7 @@ TEST_CASE("fault bit that never clears: bounded tries, then device fault", "[mat
   CHECK(bench.master->state().fault == GripperFault::DeviceFault);
   CHECK(bench.master->state().fault_code == 0x4310);
   CHECK(contains(bench.master->error(), "stays in fault after 3 resets"));
-  CHECK(std::count(bench.seen_by_sim.begin(), bench.seen_by_sim.end(), "60C#2B40600080000000") == 3);
+  CHECK(std::count(bench.seen_by_sim.begin(), bench.seen_by_sim.end(), "60C#2B40600080000000") == 6);
 }
 
 TEST_CASE("EMCY during a move: device fault with the EMCY code, then recovery", "[matrix]") {
@@ -324,7 +325,7 @@ struct FaultWitness {
   float width_at_fault = 0;
   float width_after = 0;
   std::vector<std::string> sent_after;  // candump text of the master's frames after the fault
-  bool safe_before_report = false;      // the quick stop was on the bus when the fault was reported
+  bool safe_before_report = false;      // the quick stop was sent no later than the step that reported
   GripperFault fault = GripperFault::None;
 };
 
@@ -338,10 +339,12 @@ FaultWitness fault_mid_move(BusBench& bench, Inject inject) {
   const std::size_t from = bench.seen_by_sim.size();
   inject();
   for (int i = 0; i < 2000 && bench.master->state().fault == GripperFault::None; ++i) bench.tick();
-  const std::vector<std::string> at_report = bench.master_requests_since(from);
-  w.safe_before_report = std::find(at_report.begin(), at_report.end(), kQuickStop) != at_report.end();
+  const std::uint64_t reported_us = bench.now_us;
   bench.run_until_idle();
   bench.run_for(300);
+  // The drive reads the master's frames one tick after the master's step sent them.
+  for (std::size_t i = from; i < bench.seen_by_sim.size(); ++i)
+    if (bench.seen_by_sim[i] == kQuickStop && bench.seen_at_us[i] <= reported_us + 1000) w.safe_before_report = true;
   w.width_after = bench.sim.width_mm();
   w.sent_after = bench.master_requests_since(from);
   w.fault = bench.master->state().fault;

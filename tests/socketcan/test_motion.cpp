@@ -86,12 +86,22 @@ TEST_CASE("a grasp never lasts longer than its timeout", "[matrix]") {
   sim.part_width_mm = 30.0f;
   BusBench bench(sim);
   REQUIRE(bench.bring_up());
+  const std::size_t from = bench.seen_by_sim.size();
   REQUIRE(bench.master->grasp(grasp_of(30.0f, 300)));
   const std::uint64_t took = bench.run_until_idle();
-  CHECK(took <= 301);
   CHECK(bench.master->state().fault == GripperFault::MotionTimeout);
   CHECK(bench.master->state().grasp == GraspOutcome::Failed);
-  // A timeout leaves the drive enabled: the next command may go.
+  // The quick stop is on the bus at the time limit; the diagnosis reads (0x603F, 0x1001,
+  // 0x1003) follow before the fault is reported.
+  const auto stop_at = std::find(bench.seen_by_sim.begin() + static_cast<long>(from), bench.seen_by_sim.end(),
+                                 "60C#2B40600002000000");
+  REQUIRE(stop_at != bench.seen_by_sim.end());
+  CHECK(bench.seen_at_us[static_cast<std::size_t>(stop_at - bench.seen_by_sim.begin())] <= bench.now_us);
+  CHECK(took <= 301 + 10);
+  // The drive was quick-stopped: motion needs a new bring-up.
+  CHECK_FALSE(bench.master->move(50.0f, 40.0f));
+  REQUIRE(bench.master->reference());
+  bench.run_until_idle();
   REQUIRE(bench.master->move(50.0f, 40.0f));
   bench.run_until_idle();
   CHECK(bench.master->state().width_mm == Approx(50.0f).margin(0.01));

@@ -5,24 +5,6 @@
 
 namespace quadgrasp::canopen::cia402 {
 
-namespace object {
-constexpr std::uint16_t ErrorCode = 0x603F;
-constexpr std::uint16_t Controlword = 0x6040;
-constexpr std::uint16_t Statusword = 0x6041;
-constexpr std::uint16_t AbortConnectionOption = 0x6007;
-constexpr std::uint16_t ModesOfOperation = 0x6060;
-constexpr std::uint16_t ModesOfOperationDisplay = 0x6061;
-constexpr std::uint16_t PositionActual = 0x6064;
-constexpr std::uint16_t VelocityActual = 0x606C;
-constexpr std::uint16_t MaxTorque = 0x6072;
-constexpr std::uint16_t MaxCurrent = 0x6073;
-constexpr std::uint16_t TargetPosition = 0x607A;
-constexpr std::uint16_t ProfileVelocity = 0x6081;
-constexpr std::uint16_t ProfileAcceleration = 0x6083;
-constexpr std::uint16_t ProfileDeceleration = 0x6084;
-constexpr std::uint16_t HomingMethod = 0x6098;
-constexpr std::uint16_t HomingSpeeds = 0x6099;  // sub 1 search for switch, sub 2 search for zero
-}  // namespace object
 
 constexpr std::int8_t kModeProfilePosition = 1;
 constexpr std::int8_t kModeHoming = 6;

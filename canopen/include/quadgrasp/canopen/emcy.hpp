@@ -21,7 +21,17 @@ constexpr std::uint16_t MotorBlocked = 0x7121;
 constexpr std::uint16_t Sensor = 0x7300;
 constexpr std::uint16_t HeartbeatError = 0x8130;
 constexpr std::uint16_t FollowingError = 0x8611;
+constexpr std::uint16_t CanOverrun = 0x8110;
+constexpr std::uint16_t CanErrorPassive = 0x8120;
+constexpr std::uint16_t CanRecoveredFromBusOff = 0x8140;
 }  // namespace emcy_code
+
+// How the master takes an EMCY: an error reset, a warning (reported, the drive runs on), or a
+// fault. A warning is an EMCY whose error register shows no error (0x1001 = 0), or one of the
+// CAN communication warnings (overrun, error passive, recovered from bus-off) whatever the
+// register says: they tell of the bus, not of the drive. Everything else is a fault.
+enum class EmcySeverity : std::uint8_t { Reset, Warning, Fault };
+EmcySeverity judge_emcy(const Emcy& emcy);
 
 // A short phrase ("continuous over-current"), or "device-specific error" for codes not listed.
 const char* emcy_code_text(std::uint16_t code);

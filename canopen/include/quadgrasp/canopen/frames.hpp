@@ -35,6 +35,8 @@ CanFrame heartbeat_frame(std::uint8_t node, NmtState state);
 CanFrame sdo_download_request(std::uint8_t node, std::uint16_t index, std::uint8_t sub,
                               std::uint32_t value, std::uint8_t size);
 CanFrame sdo_upload_request(std::uint8_t node, std::uint16_t index, std::uint8_t sub);
+// The client ends a transfer (on 0x600 + node): command 0x80, the object, the code.
+CanFrame sdo_abort_request(std::uint8_t node, std::uint16_t index, std::uint8_t sub, std::uint32_t abort_code);
 
 // Node -> master (the simulator builds these; tests use them to script answers).
 CanFrame sdo_download_response(std::uint8_t node, std::uint16_t index, std::uint8_t sub);

@@ -24,6 +24,7 @@
 #include "quadgrasp/canopen/cia402.hpp"
 #include "quadgrasp/canopen/heartbeat_consumer.hpp"
 #include "quadgrasp/canopen/master_config.hpp"
+#include "quadgrasp/canopen/object_dictionary.hpp"
 #include "quadgrasp/canopen/sdo_client.hpp"
 #include "quadgrasp/hal/can_transport.hpp"
 #include "quadgrasp/hal/gripper.hpp"
@@ -93,55 +94,98 @@ class GripperMaster final : public hal::Gripper {
   std::uint32_t wait_hint_us(std::uint64_t now_us) const;
 
  private:
-  enum class Action : std::uint8_t { Idle, BringUp, Move, Grasp, Stop, Leave };
-  enum class Phase : std::uint8_t {
-    ResetCommunication, WaitBootUp, Configure, ReadMode, WriteMode, VerifyMode, NmtStart, ReadStatus, ApplyControl,
-    FaultResetLow, FaultResetHigh,
-    HomingMode, HomingMethod, HomingSpeed, HomingStart, HomingWait, HomingStatus, HomingEnd, HomingBackToPP,
-    HomingVerifyMode, ReadPosition,
-    WriteCurrent, WriteVelocity, WriteTarget, WriteSetPoint, ReadAck, ClearSetPoint,
-    PollWait, TrackStatus, TrackPosition,
-    WriteHalt,
-    LeaveDisable, LeaveAbortOption, LeaveConsumerOff,
+  // What the user asked for; each runs one or more of the service machines below.
+  enum class Action : std::uint8_t { Idle, BringUp, Move, Grasp, Stop, Leave, Safe };
+  enum class Service : std::uint8_t { None, BringUp, Homing, Motion, Safe, Exit };
+  // master_bring_up.cpp: NMT, configuration, identity, mode, CiA 402 walk, fault resets.
+  enum class BringUpStep : std::uint8_t {
+    ResetCommunication, WaitBootUp, ReadDeviceType, ReadVendor, ReadProduct, Configure, ReadMode, WriteMode,
+    AwaitMode, AwaitModePause, NmtStart, ReadStatus, ApplyControl, FaultResetLow, FaultResetHigh,
+    FaultResetPause, ResetNode, ReadPosition,
   };
+  // master_homing.cpp: mode 6 (read back), method, speed, start, wait, back to mode 1.
+  enum class HomingStep : std::uint8_t {
+    WriteMode, AwaitMode, AwaitModePause, WriteMethod, WriteSpeed, Start, Pause, ReadStatus, End,
+    WriteBackMode, AwaitBackMode, AwaitBackModePause,
+  };
+  // master_motion.cpp: the Profile Position handshake and the tracking of the jaws.
+  enum class MotionStep : std::uint8_t {
+    WriteLimit, WriteVelocity, WriteTarget, LowerSetPoint, AwaitAckLow, RaiseSetPoint, AwaitAck,
+    ClearSetPoint, Pause, ReadStatus, ReadPosition,
+  };
+  // master_safety.cpp: the safe-state command, then the drive's own account of the fault.
+  enum class SafeStep : std::uint8_t {
+    QuickStop, Halt, HaltStatus, HaltPause, Disable, ReadErrorCode, ReadErrorRegister, ReadHistoryCount,
+    ReadHistoryEntry,
+  };
+  // master_exit.cpp: leave().
+  enum class ExitStep : std::uint8_t { Disable, AbortOption, ConsumerOff };
+
   struct ConfigWrite {
-    std::uint16_t index;
-    std::uint8_t sub;
+    od::Entry entry;
     std::uint32_t value;
     std::uint8_t size;
     bool optional;  // an abort means "not supported here", not a failure
   };
 
-  // gripper_master.cpp: frames, deadlines, faults.
+  // gripper_master.cpp: commands and the step loop.
+  bool can_command();
+  void begin(Action action, Service service);
+  void drive_services(std::uint64_t now_us);
+  bool issue(std::uint64_t now_us);  // false when a step advanced without a request
+  void on_sdo_done(const SdoResult& result, std::uint64_t now_us);
+  bool tolerated_abort(const SdoResult& result) const;
+  bool write(od::Entry entry, std::uint32_t value, std::uint8_t size, std::uint64_t now_us);
+  bool read(od::Entry entry, std::uint64_t now_us);
+  bool pause_until(std::uint64_t at_us, std::uint64_t now_us) const { return now_us < at_us; }
+  std::int32_t counts(float mm) const;
+  float millimetres(std::int32_t counts) const;
+  void set_width(std::int32_t position_counts);
+
+  // master_bus.cpp: frames in and out.
   void dispatch(const hal::CanFrame& frame, std::uint64_t now_us);
   void on_error_frame(const hal::CanFrame& frame);
   void on_heartbeat(const hal::CanFrame& frame, std::uint64_t now_us);
   void on_emcy(const hal::CanFrame& frame);
   void produce_heartbeat(std::uint64_t now_us);
-  bool send(const hal::CanFrame& frame);
+  bool send(const hal::CanFrame& frame);  // queues; false when the queue is full or the bus is off
+  void flush_sends();
+
+  // master_bring_up.cpp
+  void start_bring_up();
+  void build_configuration();
+  bool issue_bring_up(std::uint64_t now_us);
+  void on_bring_up_done(const SdoResult& result, std::uint64_t now_us);
+  void on_enable_status(std::uint64_t now_us);
+  void on_boot_up();
+  void finish_bring_up();
+  // master_homing.cpp
+  bool issue_homing(std::uint64_t now_us);
+  void on_homing_done(const SdoResult& result, std::uint64_t now_us);
+  void on_homing_status(std::uint64_t now_us);
+  // master_motion.cpp
+  void prepare_motion(float target_mm, float speed_mm_s, float current_limit, std::uint64_t limit_us);
+  bool issue_motion(std::uint64_t now_us);
+  void on_motion_done(const SdoResult& result, std::uint64_t now_us);
+  void on_motion_status(std::uint64_t now_us);
+  void on_track_position(std::uint64_t now_us);
+  bool check_motion_deadline(std::uint64_t now_us);
+  void finish_grasp(hal::GraspOutcome outcome);
+  void end_motion();
+  // master_safety.cpp
   void fail(hal::GripperFault fault, std::uint32_t code, const char* format, ...);
   void fail_sdo(const SdoResult& result);
-  bool can_command();
-  bool in_motion() const;
-  void end_motion();
+  void start_safe_stop(bool reachable);
+  bool issue_safe(std::uint64_t now_us);
+  void on_safe_done(const SdoResult& result, std::uint64_t now_us);
+  void on_safe_sdo_error(const SdoResult& result);
+  void after_safe_command();
+  void publish_fault();
+  void append_diagnosis();
+  // master_exit.cpp
+  bool issue_exit(std::uint64_t now_us);
+  void on_exit_done();
   void finish_leave();
-  void begin(Action action, Phase first);
-
-  // gripper_master_actions.cpp: the phase machine.
-  void drive_action(std::uint64_t now_us);
-  bool issue(std::uint64_t now_us);  // false when the phase advanced without a request
-  void on_sdo_done(const SdoResult& result, std::uint64_t now_us);
-  void on_status(std::uint64_t now_us);
-  void on_enable_status();
-  void on_homing_status(std::uint64_t now_us);
-  void on_track_position(const SdoResult& result, std::uint64_t now_us);
-  void finish_grasp(hal::GraspOutcome outcome);
-  bool write(std::uint16_t index, std::uint8_t sub, std::uint32_t value, std::uint8_t size,
-             std::uint64_t now_us);
-  bool read(std::uint16_t index, std::uint8_t sub, std::uint64_t now_us);
-  void build_configuration();
-  std::int32_t counts(float mm) const;
-  float millimetres(std::int32_t counts) const;
 
   hal::CanTransport& transport_;
   MasterConfig config_;
@@ -154,20 +198,32 @@ class GripperMaster final : public hal::Gripper {
   DriveDiagnosis diagnosis_{};
 
   Action action_ = Action::Idle;
-  Phase phase_ = Phase::ReadStatus;
+  Service service_ = Service::None;
+  BringUpStep bring_up_ = BringUpStep::ResetCommunication;
+  HomingStep homing_ = HomingStep::WriteMode;
+  MotionStep motion_ = MotionStep::WriteLimit;
+  SafeStep safe_ = SafeStep::QuickStop;
+  ExitStep exit_ = ExitStep::Disable;
   std::uint64_t now_us_ = 0;
-  std::uint64_t phase_deadline_us_ = 0;  // boot-up wait, set-point ack, motion time limit
-  std::uint64_t ack_deadline_us_ = 0;
-  std::uint64_t next_poll_us_ = 0;
+  std::uint64_t wait_until_us_ = 0;     // the next pause (poll, fault-reset wait) ends
+  std::uint64_t step_deadline_us_ = 0;  // boot-up, set-point ack, mode display, homing, halt
   std::uint64_t next_heartbeat_us_ = 0;
   bool producing_heartbeat_ = false;
   bool operational_ = false;  // NMT start sent during this bring-up
 
+  // Frames that the transport could not take yet (a full queue): sent on the next steps.
+  hal::CanFrame outbox_[4] = {};
+  std::uint8_t outbox_count_ = 0;
+
+  // Bring-up.
   ConfigWrite configuration_[12] = {};
   std::uint8_t configuration_count_ = 0;
   std::uint8_t configuration_next_ = 0;
   std::uint8_t enable_steps_ = 0;
   std::uint8_t fault_resets_ = 0;
+  bool node_reset_done_ = false;   // the one escalation to NMT reset node was used
+  bool enable_written_ = false;    // bring-up wrote the enabling controlword itself
+  std::int8_t awaited_mode_ = 0;
   std::uint16_t statusword_ = 0;
   std::uint16_t pending_control_ = 0;
   std::uint16_t last_emcy_code_ = 0;
@@ -179,10 +235,23 @@ class GripperMaster final : public hal::Gripper {
   std::uint16_t current_permille_ = 1000;
   bool target_reached_ = false;
   hal::GraspRequest grasp_{};
+  std::int32_t last_position_ = 0;
   std::int32_t still_anchor_counts_ = 0;
+  std::int32_t still_counts_ = 0;       // moving less than this in settle_ms is "stopped"
   std::uint64_t still_since_us_ = 0;
-  std::uint64_t motion_limit_us_ = 0;  // how long the move or grasp may take
+  std::uint64_t still_not_before_us_ = 0;  // the acceleration ramp's end
+  std::uint64_t motion_limit_us_ = 0;   // how long the move or grasp may take
+  std::uint64_t motion_deadline_us_ = 0;
   bool motion_clock_started_ = false;
+
+  // Faults and the exit.
+  hal::GripperFault safing_fault_ = hal::GripperFault::None;
+  std::uint32_t safing_code_ = 0;
+  bool safe_disable_ = false;      // after the halt, Shutdown (HaltThenDisable)
+  bool safe_diagnose_ = false;     // read 0x603F, 0x1001, 0x1003 afterwards
+  bool safe_await_answers_ = true; // false when the drive may be gone: send, do not wait
+  bool drive_heard_ = false;       // any frame of the drive's since bring-up began
+  std::uint8_t history_next_ = 0;
   ExitPolicy exit_policy_ = ExitPolicy::Hold;
 };
 

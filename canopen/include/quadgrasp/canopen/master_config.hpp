@@ -37,6 +37,11 @@ struct MasterConfig {
   float homing_speed_mm_s = 20.0f;
   std::uint32_t homing_timeout_ms = 10000;
 
+  // Before anything moves: the device must be a CiA 402 drive (0x1000), and, when these are
+  // not 0, the identity (0x1018/1 vendor, /2 product code) must match.
+  std::uint32_t expected_vendor_id = 0;
+  std::uint32_t expected_product_code = 0;
+
   // Request deadlines and retry bounds: nothing waits forever.
   std::uint32_t sdo_timeout_ms = 50;
   bool reset_communication = true;   // NMT reset communication first, then wait for boot-up
@@ -47,7 +52,6 @@ struct MasterConfig {
   std::uint32_t poll_interval_ms = 5;  // statusword / position polling during motion
   std::uint32_t ack_timeout_ms = 200;  // set-point acknowledge after a new set-point
   std::uint32_t motion_margin_ms = 1000;  // added to distance / speed for a move's time limit
-  std::uint32_t send_timeout_us = 2000;
 
   // Grasp decision (libfranka-like): jaws count as stopped once they moved less than
   // still_mm during settle_ms; within closed_tolerance_mm of min_width_mm means "no part".

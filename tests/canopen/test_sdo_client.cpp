@@ -12,7 +12,7 @@ using quadgrasp::test::frame_from_text;
 namespace {
 
 SdoResult answer(SdoClient& client, const char* text) {
-  REQUIRE(client.on_response(frame_from_text(text)));
+  REQUIRE(client.on_response(frame_from_text(text)) == SdoAnswer::Completed);
   REQUIRE(client.finished());
   return client.take_result();
 }
@@ -51,11 +51,70 @@ TEST_CASE("no answer ends the request exactly at its deadline", "[sdo]") {
   SdoClient client(0x0C);
   CanFrame request;
   REQUIRE(client.start_upload(0x6041, 0, 1000, 50000, request));
-  client.check_timeout(50999);
+  CanFrame abort;
+  CHECK_FALSE(client.check_timeout(50999, abort));
   CHECK(client.pending());
-  client.check_timeout(51000);
+  REQUIRE(client.check_timeout(51000, abort));
   REQUIRE(client.finished());
   CHECK(client.take_result().error == SdoError::Timeout);
+  // The server is told: abort 0x05040000 "SDO protocol timed out" for 0x6041/00.
+  CHECK(candump_text(abort) == "60C#8041600000000405");
+}
+
+TEST_CASE("a late answer to a timed-out request is dropped, also while the next one waits", "[sdo]") {
+  SdoClient client(0x0C);
+  CanFrame request;
+  CanFrame abort;
+  REQUIRE(client.start_upload(0x6064, 0, 0, 50000, request));
+  REQUIRE(client.check_timeout(50000, abort));
+  client.take_result();
+  CHECK(client.on_response(frame_from_text("58C#4364600010270000")) == SdoAnswer::Late);  // nothing pending
+  REQUIRE(client.start_upload(0x6041, 0, 60000, 50000, request));
+  CHECK(client.on_response(frame_from_text("58C#4364600010270000")) == SdoAnswer::Late);
+  CHECK(client.pending());  // still waiting for the statusword
+  const SdoResult r = answer(client, "58C#4B41600037060000");
+  CHECK(r.value == 0x0637);
+}
+
+TEST_CASE("an abandoned request is waited for and its answer dropped before the next starts", "[sdo]") {
+  SdoClient client(0x0C);
+  CanFrame request;
+  REQUIRE(client.start_upload(0x6041, 0, 0, 50000, request));
+  client.abandon();
+  CHECK(client.pending());
+  CHECK_FALSE(client.start_download(0x6040, 0, 0x010F, 2, 10, 50000, request));  // one in flight
+  CHECK(client.on_response(frame_from_text("58C#4B41600037060000")) == SdoAnswer::Late);
+  CHECK_FALSE(client.pending());
+  CHECK_FALSE(client.finished());
+  REQUIRE(client.start_download(0x6040, 0, 0x010F, 2, 10, 50000, request));
+  CHECK(answer(client, "58C#6040600000000000").error == SdoError::None);
+}
+
+TEST_CASE("an abandoned request that times out is aborted and forgotten", "[sdo]") {
+  SdoClient client(0x0C);
+  CanFrame request;
+  CanFrame abort;
+  REQUIRE(client.start_download(0x607A, 0, 1000, 4, 0, 50000, request));
+  client.abandon();
+  REQUIRE(client.check_timeout(50000, abort));
+  CHECK(candump_text(abort) == "60C#807A600000000405");
+  CHECK_FALSE(client.pending());
+  CHECK_FALSE(client.finished());
+}
+
+TEST_CASE("short answers of signed objects are sign-extended", "[sdo]") {
+  SdoClient client(0x0C);
+  CanFrame request;
+  REQUIRE(client.start_upload(0x6064, 0, 0, 50000, request));
+  SdoResult r = answer(client, "58C#4B64600030F80000");  // 2 bytes: 0xF830
+  CHECK(r.value == 0xF830);
+  CHECK(signed_value(r) == -2000);
+  REQUIRE(client.start_upload(0x6061, 0, 0, 50000, request));
+  r = answer(client, "58C#4F616000FF000000");  // 1 byte: -1
+  CHECK(signed_value(r) == -1);
+  REQUIRE(client.start_upload(0x6064, 0, 0, 50000, request));
+  r = answer(client, "58C#4364600030F8FFFF");
+  CHECK(signed_value(r) == -2000);
 }
 
 TEST_CASE("wrong answers end the request with named errors", "[sdo]") {
@@ -65,7 +124,11 @@ TEST_CASE("wrong answers end the request with named errors", "[sdo]") {
     REQUIRE(client.start_download(0x6073, 0, 500, 2, 0, 50000, request));
     const SdoResult r = answer(client, "58C#8073600000000206");
     CHECK(r.error == SdoError::Abort);
-    CHECK(r.abort_code == 0x06020000);
+    CHECK(r.abort_code == SdoAbortCode::NoSuchObject);
+  }
+  SECTION("an abort for another object is no abort of ours") {
+    REQUIRE(client.start_download(0x6073, 0, 500, 2, 0, 50000, request));
+    CHECK(answer(client, "58C#8081600000000206").error == SdoError::WrongObject);
   }
   SECTION("wrong echoed index") {
     REQUIRE(client.start_upload(0x6061, 0, 0, 50000, request));
@@ -95,10 +158,10 @@ TEST_CASE("wrong answers end the request with named errors", "[sdo]") {
 
 TEST_CASE("answers from other nodes and stray answers do not complete anything", "[sdo]") {
   SdoClient client(0x0C);
-  CHECK_FALSE(client.on_response(frame_from_text("58C#6017100000000000")));  // nothing pending
+  CHECK(client.on_response(frame_from_text("58C#6017100000000000")) == SdoAnswer::Stray);  // nothing pending
   CanFrame request;
   REQUIRE(client.start_upload(0x6041, 0, 0, 50000, request));
-  CHECK_FALSE(client.on_response(frame_from_text("58D#4B41600037060000")));  // node 13
+  CHECK(client.on_response(frame_from_text("58D#4B41600037060000")) == SdoAnswer::Stray);  // node 13
   CHECK(client.pending());
   const SdoResult r = answer(client, "58C#4341600037060000");
   CHECK(r.size == 4);
