@@ -25,6 +25,7 @@ add_library(quadgrasp_canopen STATIC
   src/master_motion.cpp
   src/master_safety.cpp
   src/master_exit.cpp
+  src/master_supervision.cpp
   src/master_config.cpp
 )
 target_include_directories(quadgrasp_canopen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

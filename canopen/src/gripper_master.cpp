@@ -118,6 +118,7 @@ void GripperMaster::begin(Action action, Service service) {
   // A request still in flight belongs to the previous action: it is finished (or times out
   // and is aborted) before the next request starts, and its answer is dropped.
   sdo_.abandon();
+  idle_poll_in_flight_ = false;
   action_ = action;
   service_ = service;
   wait_until_us_ = 0;
@@ -163,11 +164,17 @@ std::uint32_t GripperMaster::wait_hint_us(std::uint64_t now_us) const {
   if (action_ != Action::Idle && step_deadline_us_ > now_us) sooner(step_deadline_us_);
   if (motion_clock_started_ && motion_deadline_us_ > now_us) sooner(motion_deadline_us_);
   if (outbox_count_ > 0) sooner(now_us + 1000);
+  if (action_ == Action::Idle && state_.referenced && !tpdo_active_ && config_.idle_poll_ms != 0)
+    sooner(next_idle_poll_us_);
   if (next <= now_us) return 0;
   return static_cast<std::uint32_t>(next - now_us);
 }
 
 void GripperMaster::drive_services(std::uint64_t now_us) {
+  if (action_ == Action::Idle) {
+    supervise_idle(now_us);
+    return;
+  }
   if (service_ == Service::Motion && check_motion_deadline(now_us)) return;
   if (sdo_.pending()) return;
   if (sdo_.finished()) {
@@ -191,7 +198,7 @@ void GripperMaster::drive_services(std::uint64_t now_us) {
 bool GripperMaster::tolerated_abort(const SdoResult& r) const {
   if (r.error != SdoError::Abort) return false;
   if (service_ == Service::BringUp && bring_up_ == BringUpStep::Configure)
-    return configuration_[configuration_next_].optional;
+    return configuration_[configuration_next_].optional || configuration_[configuration_next_].tpdo;
   return service_ == Service::Exit && exit_ == ExitStep::AbortOption;  // not every drive has 0x6007
 }
 

@@ -4,6 +4,7 @@
 // and the first position.
 #include <cmath>
 
+#include "quadgrasp/canopen/cob_id.hpp"
 #include "quadgrasp/canopen/gripper_master.hpp"
 
 namespace quadgrasp::canopen {
@@ -31,16 +32,31 @@ void GripperMaster::build_configuration() {
   };
   const std::uint32_t consumer = (static_cast<std::uint32_t>(config_.master_node) << 16) | config_.drive_consumer_timeout_ms;
   std::uint8_t n = 0;
-  configuration_[n++] = {od::ProducerHeartbeatTime, config_.drive_heartbeat_ms, 2, false};
-  configuration_[n++] = {od::ConsumerHeartbeatTime, consumer, 4, false};
+  configuration_[n++] = {od::ProducerHeartbeatTime, config_.drive_heartbeat_ms, 2, false, false};
+  configuration_[n++] = {od::ConsumerHeartbeatTime, consumer, 4, false, false};
   if (config_.abort_connection_option >= 0) {
-    configuration_[n++] = {od::AbortConnectionOption, static_cast<std::uint16_t>(config_.abort_connection_option), 2, true};
+    configuration_[n++] = {od::AbortConnectionOption, static_cast<std::uint16_t>(config_.abort_connection_option), 2,
+                           true, false};
   }
-  configuration_[n++] = {od::ProfileVelocity, per_second(config_.max_speed_mm_s), 4, false};
-  configuration_[n++] = {od::ProfileAcceleration, per_second(config_.acceleration_mm_s2), 4, false};
-  configuration_[n++] = {od::ProfileDeceleration, per_second(config_.acceleration_mm_s2), 4, false};
+  tpdo_active_ = config_.use_tpdo;
+  if (config_.use_tpdo) {
+    // CiA 301 order: PDO invalid, mapping count 0, the entries, the count, parameters, valid.
+    const std::uint32_t cob_id = tpdo_cob_id(config_.node);
+    configuration_[n++] = {od::Entry{od::TpdoCommunication1, 1}, cob_id | 0x80000000u, 4, false, true};
+    configuration_[n++] = {od::Entry{od::TpdoMapping1, 0}, 0, 1, false, true};
+    configuration_[n++] = {od::Entry{od::TpdoMapping1, 1}, pdo_mapping(od::Statusword, 16), 4, false, true};
+    configuration_[n++] = {od::Entry{od::TpdoMapping1, 2}, pdo_mapping(od::PositionActual, 32), 4, false, true};
+    configuration_[n++] = {od::Entry{od::TpdoMapping1, 0}, 2, 1, false, true};
+    configuration_[n++] = {od::Entry{od::TpdoCommunication1, 2}, 255, 1, false, true};  // event-driven
+    configuration_[n++] = {od::Entry{od::TpdoCommunication1, 3}, config_.tpdo_inhibit_100us, 2, false, true};
+    configuration_[n++] = {od::Entry{od::TpdoCommunication1, 5}, config_.tpdo_event_ms, 2, false, true};
+    configuration_[n++] = {od::Entry{od::TpdoCommunication1, 1}, cob_id, 4, false, true};
+  }
+  configuration_[n++] = {od::ProfileVelocity, per_second(config_.max_speed_mm_s), 4, false, false};
+  configuration_[n++] = {od::ProfileAcceleration, per_second(config_.acceleration_mm_s2), 4, false, false};
+  configuration_[n++] = {od::ProfileDeceleration, per_second(config_.acceleration_mm_s2), 4, false, false};
   configuration_[n++] = {od::Entry{config_.limit_object, 0},
-                         static_cast<std::uint32_t>(std::lround(config_.move_current_limit * 1000.0f)), 2, false};
+                         static_cast<std::uint32_t>(std::lround(config_.move_current_limit * 1000.0f)), 2, false, false};
   configuration_count_ = n;
   configuration_next_ = 0;
 }
@@ -123,6 +139,12 @@ void GripperMaster::on_bring_up_done(const SdoResult& r, std::uint64_t now_us) {
       return;
     }
     case BringUpStep::Configure: {
+      if (r.error == SdoError::Abort && configuration_[configuration_next_].tpdo) {
+        // The drive refuses the mapping: leave the PDO invalid and poll instead.
+        tpdo_active_ = false;
+        while (configuration_next_ + 1 < configuration_count_ && configuration_[configuration_next_ + 1].tpdo)
+          ++configuration_next_;
+      }
       const od::Entry done = configuration_[configuration_next_].entry;
       if (done.index == od::ProducerHeartbeatTime.index) {
         drive_heartbeat_.arm(now_us, config_.drive_heartbeat_timeout_ms * 1000u);

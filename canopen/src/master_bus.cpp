@@ -31,16 +31,40 @@ void GripperMaster::dispatch(const hal::CanFrame& frame, std::uint64_t now_us) {
     on_heartbeat(frame, now_us);
   } else if (frame.id == emcy_cob_id(config_.node)) {
     on_emcy(frame);
+  } else if (frame.id == tpdo_cob_id(config_.node)) {
+    on_tpdo(frame);
   } else {
     ++counters_.foreign;
   }
 }
 
+// Each class of controller error becomes a named, counted event; only bus-off is a fault
+// (error passive and missing ACKs make requests time out, which is reported on its own).
 void GripperMaster::on_error_frame(const hal::CanFrame& frame) {
   ++counters_.error_frames;
-  if (frame.id & hal::can_error::ErrorPassive) ++counters_.error_passive;
-  if (frame.id & hal::can_error::NoAck) ++counters_.no_ack;
-  if (frame.id & hal::can_error::BusOff) {
+  const std::uint32_t bits = frame.id;
+  if (bits & hal::can_error::ErrorPassive) {
+    ++counters_.error_passive;
+    last_bus_event_ = "error_passive";
+  }
+  if (bits & hal::can_error::NoAck) {
+    ++counters_.no_ack;
+    last_bus_event_ = "no_ack";
+  }
+  if (bits & hal::can_error::BusError) {
+    ++counters_.bus_errors;
+    last_bus_event_ = "bus_error";
+  }
+  if (bits & hal::can_error::Other) {
+    ++counters_.other_errors;
+    last_bus_event_ = "other";
+  }
+  if (bits & hal::can_error::Restarted) {
+    ++counters_.restarts;
+    last_bus_event_ = "restarted";
+  }
+  if (bits & hal::can_error::BusOff) {
+    last_bus_event_ = "bus_off";
     fail(GripperFault::BusOff, frame.id, "CAN controller is bus-off: check wiring, termination and bit rate");
   }
 }

@@ -8,6 +8,7 @@ if(TARGET quadgrasp_socketcan)
     test_fd_transport.cpp
     test_end_to_end.cpp
     test_leave.cpp
+    test_supervision.cpp
     test_fault_handling.cpp
     test_sdo_discipline.cpp
     test_pp_handshake.cpp

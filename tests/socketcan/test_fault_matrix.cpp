@@ -37,6 +37,15 @@ TEST_CASE("bring-up puts the documented frames on the bus, in order", "[matrix]"
       "60C#2B17100032000000",  // drive heartbeat every 50 ms
       "60C#23161001FA007F00",  // drive watches node 0x7F, 250 ms
       "60C#2B07600003000000",  // on loss of us: quick stop
+      "60C#230018018C010080",  // TPDO1 (0x18C) invalid while it is mapped
+      "60C#2F001A0000000000",  // mapping count 0
+      "60C#23001A0110004160",  // statusword, 16 bits
+      "60C#23001A0220006460",  // position actual, 32 bits
+      "60C#2F001A0002000000",  // 2 entries
+      "60C#2F001802FF000000",  // event-driven
+      "60C#2B00180332000000",  // inhibit 5 ms
+      "60C#2B00180564000000",  // and at least every 100 ms
+      "60C#230018018C010000",  // valid
       "60C#2381600080380100",  // profile velocity 80 mm/s = 80000 counts/s
       "60C#23836000E0930400",  // acceleration 300 mm/s^2
       "60C#23846000E0930400",  // deceleration

@@ -52,6 +52,9 @@ void Cia402GripperSim::boot(std::uint64_t now_us, bool reset_application) {
   }
   mode_pending_ = false;
   held_count_ = 0;
+  tpdo_cob_id_ = 0x80000000u | (0x180u + config_.node);
+  tpdo_map_count_ = 0;
+  tpdo_sent_ = false;
   push(canopen::heartbeat_frame(config_.node, NmtState::BootUp));
   nmt_ = NmtState::PreOperational;
 }
@@ -93,6 +96,7 @@ void Cia402GripperSim::step(std::uint64_t now_us) {
   move_jaws(now_us);
   watch_master(now_us);
   if (dead_) return;
+  produce_tpdo(now_us);
   if (heartbeat_ms_ != 0 && !heartbeat_muted_ && now_us >= next_heartbeat_us_) {
     push(canopen::heartbeat_frame(config_.node, nmt_));
     next_heartbeat_us_ = now_us + heartbeat_ms_ * 1000ull;
@@ -163,6 +167,32 @@ void Cia402GripperSim::watch_master(std::uint64_t now_us) {
   }
 }
 
+// Event-driven (type 254/255): sent when the statusword or the position changed, no sooner
+// than the inhibit time after the last one, and at least every event time when one is set.
+void Cia402GripperSim::produce_tpdo(std::uint64_t now_us) {
+  if (nmt_ != NmtState::Operational || (tpdo_cob_id_ & 0x80000000u) || tpdo_map_count_ != 2) return;
+  if (tpdo_map_[0] != 0x60410010u || tpdo_map_[1] != 0x60640020u) return;  // the one mapping we know
+  const std::uint16_t status = statusword();
+  const std::int32_t position = position_ + offset_;
+  const bool changed = !tpdo_sent_ || status != tpdo_last_status_ || position != tpdo_last_position_;
+  const bool inhibited = tpdo_sent_ && now_us < tpdo_last_us_ + tpdo_inhibit_100us_ * 100ull;
+  const bool event_due = tpdo_event_ms_ != 0 && now_us >= tpdo_last_us_ + tpdo_event_ms_ * 1000ull;
+  if (inhibited || (!changed && !event_due)) return;
+  hal::CanFrame frame;
+  frame.id = tpdo_cob_id_ & 0x7FF;
+  frame.dlc = 6;
+  frame.data[0] = static_cast<std::uint8_t>(status & 0xFF);
+  frame.data[1] = static_cast<std::uint8_t>(status >> 8);
+  const std::uint32_t p = static_cast<std::uint32_t>(position);
+  for (int i = 0; i < 4; ++i) frame.data[2 + i] = static_cast<std::uint8_t>(p >> (8 * i));
+  push(frame);
+  ++tpdo_count_;
+  tpdo_sent_ = true;
+  tpdo_last_status_ = status;
+  tpdo_last_position_ = position;
+  tpdo_last_us_ = now_us;
+}
+
 void Cia402GripperSim::apply_pending_mode(std::uint64_t now_us) {
   if (!mode_pending_ || now_us < pending_mode_at_us_) return;
   mode_ = pending_mode_;
@@ -203,7 +233,7 @@ void Cia402GripperSim::enter_fault(std::uint16_t emcy_code) {
   canopen::Emcy emcy;
   emcy.error_code = emcy_code;
   emcy.error_register = error_register_;
-  push(canopen::emcy_frame(config_.node, emcy));
+  if (!faults_.mute_emcy) push(canopen::emcy_frame(config_.node, emcy));
 }
 
 void Cia402GripperSim::inject_fault(std::uint16_t emcy_code) { enter_fault(emcy_code); }

@@ -25,11 +25,13 @@ struct ObjectInfo {
 constexpr ObjectInfo kObjects[] = {
     {0x1000, 0, 4, false}, {0x1001, 0, 1, false}, {0x1003, 0, 1, true}, {0x1003, 1, 4, false},
     {0x1003, 2, 4, false}, {0x1003, 3, 4, false}, {0x1003, 4, 4, false}, {0x1016, 0, 1, false}, {0x1016, 1, 4, true},
-    {0x1017, 0, 2, true},  {0x6007, 0, 2, true},  {0x603F, 0, 2, false}, {0x6040, 0, 2, true},
+    {0x1017, 0, 2, true},  {0x1018, 0, 1, false}, {0x1018, 1, 4, false}, {0x1018, 2, 4, false},  {0x6007, 0, 2, true},  {0x603F, 0, 2, false}, {0x6040, 0, 2, true},
     {0x6041, 0, 2, false}, {0x6060, 0, 1, true},  {0x6061, 0, 1, false}, {0x6064, 0, 4, false},
     {0x606C, 0, 4, false}, {0x6072, 0, 2, true},  {0x6073, 0, 2, true},  {0x6078, 0, 2, false}, {0x607A, 0, 4, true},
     {0x6081, 0, 4, true},  {0x6083, 0, 4, true},  {0x6084, 0, 4, true},  {0x6098, 0, 1, true},
     {0x6099, 0, 1, false}, {0x6099, 1, 4, true},  {0x6099, 2, 4, true},
+    {0x1800, 1, 4, true},  {0x1800, 2, 1, true},  {0x1800, 3, 2, true},  {0x1800, 5, 2, true},
+    {0x1A00, 0, 1, true},  {0x1A00, 1, 4, true},  {0x1A00, 2, 4, true},
 };
 
 // Null with `abort` set when the object or sub-index does not exist.
@@ -110,7 +112,8 @@ std::uint32_t Cia402GripperSim::read_object(std::uint16_t index, std::uint8_t su
   if (!info) return abort;
   size = info->size;
   switch (index) {
-    case 0x1000: value = 0x00020192; break;  // CiA 402 device, servo drive
+    case 0x1000: value = config_.device_type; break;
+    case 0x1018: value = sub == 0 ? 2 : sub == 1 ? config_.vendor_id : config_.product_code; break;
     case 0x1001: value = error_register_; break;
     case 0x1003:
       if (sub > error_history_count_) return static_cast<std::uint32_t>(SdoAbortCode::NoDataAvailable);
@@ -118,6 +121,8 @@ std::uint32_t Cia402GripperSim::read_object(std::uint16_t index, std::uint8_t su
       break;
     case 0x1016: value = sub == 0 ? 1 : consumer_; break;
     case 0x1017: value = heartbeat_ms_; break;
+    case 0x1800: value = sub == 1 ? tpdo_cob_id_ : sub == 2 ? tpdo_type_ : sub == 3 ? tpdo_inhibit_100us_ : tpdo_event_ms_; break;
+    case 0x1A00: value = sub == 0 ? tpdo_map_count_ : tpdo_map_[sub - 1]; break;
     case 0x6007: value = static_cast<std::uint16_t>(abort_option_); break;
     case 0x603F: value = error_code_; break;
     case 0x6040: value = controlword_; break;
@@ -153,6 +158,34 @@ std::uint32_t Cia402GripperSim::write_object(std::uint16_t index, std::uint8_t s
       error_history_count_ = 0;  // writing 0 clears the history
       break;
     case 0x1016: consumer_ = value; master_seen_ = false; break;
+    case 0x1800: {
+      const bool valid = (tpdo_cob_id_ & 0x80000000u) == 0;
+      if (sub == 1) {
+        tpdo_cob_id_ = value;
+        tpdo_sent_ = false;
+      } else if (valid) {
+        return static_cast<std::uint32_t>(SdoAbortCode::InvalidValue);  // CiA 301: disable the PDO first
+      } else if (sub == 2) {
+        tpdo_type_ = static_cast<std::uint8_t>(value);
+      } else if (sub == 3) {
+        tpdo_inhibit_100us_ = static_cast<std::uint16_t>(value);
+      } else {
+        tpdo_event_ms_ = static_cast<std::uint16_t>(value);
+      }
+      break;
+    }
+    case 0x1A00:
+      if (faults_.refuse_pdo_mapping) return static_cast<std::uint32_t>(SdoAbortCode::NotMappable);
+      if ((tpdo_cob_id_ & 0x80000000u) == 0) return static_cast<std::uint32_t>(SdoAbortCode::InvalidValue);
+      if (sub == 0) {
+        if (value > 2) return static_cast<std::uint32_t>(SdoAbortCode::ValueTooHigh);
+        tpdo_map_count_ = static_cast<std::uint8_t>(value);
+      } else if (tpdo_map_count_ != 0) {
+        return static_cast<std::uint32_t>(SdoAbortCode::InvalidValue);  // CiA 301: count 0 first
+      } else {
+        tpdo_map_[sub - 1] = value;
+      }
+      break;
     case 0x1017:
       heartbeat_ms_ = static_cast<std::uint16_t>(value);
       next_heartbeat_us_ = now_us;

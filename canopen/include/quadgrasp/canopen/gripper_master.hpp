@@ -45,6 +45,11 @@ struct BusCounters {
   std::uint32_t no_ack = 0;
   std::uint32_t late_sdo = 0;      // answers to requests we had given up (timed out, abandoned)
   std::uint32_t emcy_warnings = 0; // EMCY judged a warning (see warning())
+  std::uint32_t tpdos = 0;         // statusword/position TPDOs received
+  std::uint32_t idle_polls = 0;    // statusword reads while idle (the drive refused the TPDO)
+  std::uint32_t bus_errors = 0;    // error frames: protocol or bit errors seen on the wire
+  std::uint32_t restarts = 0;      // the controller came back after bus-off
+  std::uint32_t other_errors = 0;  // any other controller problem (receive overflow, ...)
 };
 
 // The drive's own account of a fault, read after the safe-state command.
@@ -90,6 +95,11 @@ class GripperMaster final : public hal::Gripper {
   // The last EMCY judged a warning ("" when none).
   const char* warning() const { return warning_; }
   cia402::DriveState drive_state() const { return cia402::decode_state(statusword_); }
+  // Whether the drive sends its statusword and position by TPDO (false: polled while idle).
+  bool tpdo_supervision() const { return tpdo_active_; }
+  // The name of the last bus event from the controller ("bus_off", "error_passive", "no_ack",
+  // "bus_error", "restarted", "other"; "" when none).
+  const char* last_bus_event() const { return last_bus_event_; }
   // How long the caller may wait for frames before the next step is due.
   std::uint32_t wait_hint_us(std::uint64_t now_us) const;
 
@@ -126,6 +136,7 @@ class GripperMaster final : public hal::Gripper {
     std::uint32_t value;
     std::uint8_t size;
     bool optional;  // an abort means "not supported here", not a failure
+    bool tpdo;      // part of the TPDO mapping: an abort means "poll instead"
   };
 
   // gripper_master.cpp: commands and the step loop.
@@ -147,6 +158,9 @@ class GripperMaster final : public hal::Gripper {
   void on_error_frame(const hal::CanFrame& frame);
   void on_heartbeat(const hal::CanFrame& frame, std::uint64_t now_us);
   void on_emcy(const hal::CanFrame& frame);
+  void on_tpdo(const hal::CanFrame& frame);
+  void check_idle_status(std::uint16_t statusword, const char* seen_by);
+  void supervise_idle(std::uint64_t now_us);
   void produce_heartbeat(std::uint64_t now_us);
   bool send(const hal::CanFrame& frame);  // queues; false when the queue is full or the bus is off
   void flush_sends();
@@ -216,7 +230,7 @@ class GripperMaster final : public hal::Gripper {
   std::uint8_t outbox_count_ = 0;
 
   // Bring-up.
-  ConfigWrite configuration_[12] = {};
+  ConfigWrite configuration_[20] = {};
   std::uint8_t configuration_count_ = 0;
   std::uint8_t configuration_next_ = 0;
   std::uint8_t enable_steps_ = 0;
@@ -251,6 +265,10 @@ class GripperMaster final : public hal::Gripper {
   bool safe_diagnose_ = false;     // read 0x603F, 0x1001, 0x1003 afterwards
   bool safe_await_answers_ = true; // false when the drive may be gone: send, do not wait
   bool drive_heard_ = false;       // any frame of the drive's since bring-up began
+  bool tpdo_active_ = false;       // the drive accepted the TPDO mapping
+  bool idle_poll_in_flight_ = false;
+  std::uint64_t next_idle_poll_us_ = 0;
+  const char* last_bus_event_ = "";
   std::uint8_t history_next_ = 0;
   ExitPolicy exit_policy_ = ExitPolicy::Hold;
 };

@@ -37,6 +37,14 @@ struct MasterConfig {
   float homing_speed_mm_s = 20.0f;
   std::uint32_t homing_timeout_ms = 10000;
 
+  // Supervision while idle or holding a part: TPDO1 carries statusword + position actual,
+  // event-driven (sent on change, no more often than the inhibit time, and at least every
+  // event time). A drive that refuses the mapping is polled by SDO every idle_poll_ms instead.
+  bool use_tpdo = true;
+  std::uint16_t tpdo_inhibit_100us = 50;  // 5 ms
+  std::uint16_t tpdo_event_ms = 100;
+  std::uint32_t idle_poll_ms = 20;        // fallback polling; 0: no supervision by polling
+
   // Before anything moves: the device must be a CiA 402 drive (0x1000), and, when these are
   // not 0, the identity (0x1018/1 vendor, /2 product code) must match.
   std::uint32_t expected_vendor_id = 0;

@@ -43,4 +43,9 @@ constexpr Entry HomingSpeedSwitch{0x6099, 1};       // u32, counts/s: search for
 
 constexpr std::uint16_t kProfileCiA402 = 402;       // DeviceType's low 16 bits
 
+// A PDO mapping entry (CiA 301): index, sub-index and length in bits.
+constexpr std::uint32_t pdo_mapping(Entry entry, std::uint8_t bits) {
+  return (static_cast<std::uint32_t>(entry.index) << 16) | (static_cast<std::uint32_t>(entry.sub) << 8) | bits;
+}
+
 }  // namespace quadgrasp::canopen::od

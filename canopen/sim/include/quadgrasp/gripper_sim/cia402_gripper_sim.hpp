@@ -22,6 +22,9 @@ struct SimConfig {
   float start_width_mm = 70.0f;
   float part_width_mm = -1.0f;  // < 0: nothing between the jaws
   bool needs_homing = false;    // the encoder reads 0 at power-on until homed (mode 6) at the open end
+  std::uint32_t device_type = 0x00020192;  // 0x1000: CiA 402, servo drive
+  std::uint32_t vendor_id = 0x000000AB;    // 0x1018/1
+  std::uint32_t product_code = 0x00001234; // 0x1018/2
 };
 
 // Misbehaviour on demand. Object indices of 0 mean "none".
@@ -44,6 +47,8 @@ struct SimFaults {
   std::uint32_t answer_delay_ms = 0;      // every SDO answer leaves this late (a slow drive)
   std::uint16_t short_upload_index = 0;   // uploads of this object answer 2 bytes (low half)
   std::uint32_t mode_switch_delay_ms = 0; // a written 0x6060 takes effect (and shows in 0x6061) this late
+  bool refuse_pdo_mapping = false;        // 0x1A00 writes abort 0x06040041: no TPDO here
+  bool mute_emcy = false;                 // EMCY frames are lost on the way
 };
 
 class Cia402GripperSim {
@@ -71,6 +76,7 @@ class Cia402GripperSim {
   canopen::NmtState nmt_state() const { return nmt_; }
   std::uint32_t sdo_requests() const { return sdo_requests_; }
   std::uint32_t dropped_frames() const { return dropped_; }
+  std::uint32_t tpdos_sent() const { return tpdo_count_; }
 
  private:
   // cia402_gripper_sim.cpp
@@ -82,6 +88,7 @@ class Cia402GripperSim {
   void enter_fault(std::uint16_t emcy_code);
   void apply_pending_mode(std::uint64_t now_us);
   void release_late_answers(std::uint64_t now_us);
+  void produce_tpdo(std::uint64_t now_us);
   void hold_answer(const hal::CanFrame& answer, std::uint64_t release_us);
   // sim_object_dictionary.cpp
   void on_sdo(const hal::CanFrame& frame, std::uint64_t now_us);
@@ -137,6 +144,19 @@ class Cia402GripperSim {
   std::int8_t homing_method_ = 0;           // 0x6098
   std::uint32_t homing_speed_ = 10000;      // 0x6099/1
   std::uint32_t homing_zero_speed_ = 1000;  // 0x6099/2
+
+  // TPDO1 (0x1800 / 0x1A00): event-driven statusword + position actual.
+  std::uint32_t tpdo_cob_id_ = 0x80000180;  // bit 31: not valid
+  std::uint8_t tpdo_type_ = 255;
+  std::uint16_t tpdo_inhibit_100us_ = 0;
+  std::uint16_t tpdo_event_ms_ = 0;
+  std::uint8_t tpdo_map_count_ = 0;
+  std::uint32_t tpdo_map_[2] = {};
+  bool tpdo_sent_ = false;
+  std::uint16_t tpdo_last_status_ = 0;
+  std::int32_t tpdo_last_position_ = 0;
+  std::uint64_t tpdo_last_us_ = 0;
+  std::uint32_t tpdo_count_ = 0;
 
   // Profile Position.
   bool moving_ = false;
