@@ -2,6 +2,9 @@
 // command: status, move, or grasp. Prints one result line on stdout.
 // Exit status: 0 done (grasp: gripped), 1 grasp ended without a part (no_part / failed),
 // 2 bad arguments, 3 interface or bring-up error, 4 the gripper faulted during the command.
+// Before it exits it ends the session as --on-exit says (GripperMaster::leave()), so that its
+// silence afterwards is no fault to the drive: hold (default) keeps position and grip force,
+// release opens to --release-width and disables the drive.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -13,7 +16,8 @@ namespace {
 const char kUsage[] =
     "usage: quadgrasp-can-gripper --iface IFACE [--node N] [--counts-per-mm C] [--max-width MM]\n"
     "                             [--homing-method M] [--sdo-timeout-ms T] [--heartbeat-timeout-ms T]\n"
-    "                             [--drive-consumer-timeout-ms T] COMMAND\n"
+    "                             [--drive-consumer-timeout-ms T] [--on-exit hold|release]\n"
+    "                             [--release-width MM] COMMAND\n"
     "  status                                   bring up and print the jaw width\n"
     "  move WIDTH_MM [--speed MM_S]             open or close to a width\n"
     "  grasp WIDTH_MM [--speed MM_S] [--force F] [--eps-inner MM] [--eps-outer MM] [--timeout-ms T]\n"
@@ -38,6 +42,8 @@ int main(int argc, char** argv) {
   const char* command = nullptr;
   canopen::MasterConfig config;
   double width = -1, speed = 20, force = 0.5, eps_inner = 1, eps_outer = 1, timeout_ms = 5000;
+  double release_width = -1;
+  canopen::ExitPolicy on_exit = canopen::ExitPolicy::Hold;
   for (int i = 1; i < argc; ++i) {
     const char* arg = argv[i];
     double value = 0;
@@ -55,6 +61,12 @@ int main(int argc, char** argv) {
     const char* text = argv[++i];
     if (!std::strcmp(arg, "--iface")) {
       iface = text;
+      continue;
+    }
+    if (!std::strcmp(arg, "--on-exit")) {
+      if (!std::strcmp(text, "hold")) on_exit = canopen::ExitPolicy::Hold;
+      else if (!std::strcmp(text, "release")) on_exit = canopen::ExitPolicy::Release;
+      else return usage_error(arg, "must be hold or release");
       continue;
     }
     if (!number(text, value)) return usage_error(arg, "needs a number");
@@ -81,6 +93,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(arg, "--eps-inner")) eps_inner = value;
     else if (!std::strcmp(arg, "--eps-outer")) eps_outer = value;
     else if (!std::strcmp(arg, "--timeout-ms")) timeout_ms = value;
+    else if (!std::strcmp(arg, "--release-width")) release_width = value;
     else return usage_error(arg, "is not an option");
   }
   if (!iface) return usage_error("--iface", "is required");
@@ -91,6 +104,7 @@ int main(int argc, char** argv) {
   if (!is_status && !is_move && !is_grasp) return usage_error(command, "is not a command");
   if (!is_status && width < 0) return usage_error(command, "needs WIDTH_MM");
   if (timeout_ms < 1 || timeout_ms > 600000) return usage_error("--timeout-ms", "must be 1..600000");
+  if (release_width > config.max_width_mm) return usage_error("--release-width", "exceeds --max-width");
 
   if (const char* problem = canopen::config_problem(config)) return usage_error("configuration:", problem);
   socketcan::CanGripperSession session;
@@ -117,6 +131,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   const hal::GripperState state = session.wait(wait_ms);
+  if (state.fault == hal::GripperFault::None) {
+    // A faulted drive was already made safe; a healthy one is left as asked.
+    const float open_to = release_width < 0 ? config.max_width_mm : static_cast<float>(release_width);
+    if (!session.master().leave(on_exit, open_to, static_cast<float>(speed)) ||
+        session.wait(2 * 60000).fault != hal::GripperFault::None) {
+      std::fprintf(stderr, "quadgrasp-can-gripper: on exit (%s): %s\n", canopen::exit_policy_name(on_exit),
+                   session.master().error());
+      return 4;
+    }
+  }
   if (state.fault != hal::GripperFault::None) {
     std::fprintf(stderr, "quadgrasp-can-gripper: %s: %s\n", hal::fault_name(state.fault), session.master().error());
     return 4;

@@ -7,6 +7,12 @@
 //   if (!session.open("can0", config, 3000)) { fprintf(stderr, "%s\n", session.error()); ... }
 //   session.gripper().grasp(request);
 //   hal::GripperState s = session.wait(request.timeout_ms + 500);
+//   session.master().leave(canopen::ExitPolicy::Hold, 0, 0);  // before the program ends
+//   session.wait(1000);
+//
+// open() runs the whole bring-up (homing included when configured): do not call reference()
+// after it unless recovering from a fault. wait() returns when busy() ends; a fault found while
+// waiting is reported only after the drive was commanded to its safe state.
 #include <cstdint>
 #include <optional>
 
