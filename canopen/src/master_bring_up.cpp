@@ -42,7 +42,7 @@ void GripperMaster::build_configuration() {
   if (config_.use_tpdo) {
     // CiA 301 order: PDO invalid, mapping count 0, the entries, the count, parameters, valid.
     const std::uint32_t cob_id = tpdo_cob_id(config_.node);
-    configuration_[n++] = {od::Entry{od::TpdoCommunication1, 1}, cob_id | 0x80000000u, 4, false, true};
+    configuration_[n++] = {od::Entry{od::TpdoCommunication1, 1}, cob_id | od::kPdoInvalid, 4, false, true};
     configuration_[n++] = {od::Entry{od::TpdoMapping1, 0}, 0, 1, false, true};
     configuration_[n++] = {od::Entry{od::TpdoMapping1, 1}, pdo_mapping(od::Statusword, 16), 4, false, true};
     configuration_[n++] = {od::Entry{od::TpdoMapping1, 2}, pdo_mapping(od::PositionActual, 32), 4, false, true};

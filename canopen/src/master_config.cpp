@@ -5,6 +5,7 @@
 
 #include "quadgrasp/canopen/cob_id.hpp"
 #include "quadgrasp/canopen/master_config.hpp"
+#include "quadgrasp/canopen/object_dictionary.hpp"
 
 namespace quadgrasp::canopen {
 namespace {
@@ -31,7 +32,7 @@ const char* config_problem(const MasterConfig& c) {
   if (!fits(c.acceleration_mm_s2, c.counts_per_mm, kMaxU32))
     return "acceleration_mm_s2 times counts_per_mm exceeds the 32-bit profile acceleration (0x6083)";
   if (!(c.move_current_limit > 0 && c.move_current_limit <= 1)) return "move_current_limit must be in (0, 1]";
-  if (c.limit_object != 0x6072 && c.limit_object != 0x6073) return "limit_object must be 0x6072 or 0x6073";
+  if (c.limit_object != od::MaxTorque.index && c.limit_object != od::MaxCurrent.index) return "limit_object must be 0x6072 or 0x6073";
   if (c.homing_method != 0 && (!(c.homing_speed_mm_s > 0) || c.homing_timeout_ms == 0))
     return "homing needs a positive speed and timeout";
   if (c.homing_method != 0 && !fits(c.homing_speed_mm_s, c.counts_per_mm, kMaxU32))

@@ -19,6 +19,11 @@
 //    is accepted until it has ended; the outcome is then in state() and error(). `moving` is
 //    only the jaws' motion: wait on busy(), never on `moving`.
 //  - leave() ends the session on purpose; see ExitPolicy.
+//  - Any fault (EMCY, SDO abort or timeout, rejected answer, motion or homing timeout,
+//    heartbeat loss, the drive leaving Operation Enabled, bus-off) first commands the safe state
+//    of MasterConfig::safe_stop, then reads the drive's diagnosis (diagnosis()), and only then
+//    shows in state().fault, with `referenced` cleared (motion timeout included). busy() is true
+//    meanwhile, even when the fault came while idle.
 #include <cstdint>
 
 #include "quadgrasp/canopen/cia402.hpp"
@@ -69,6 +74,9 @@ class GripperMaster final : public hal::Gripper {
   bool move(float width_mm, float speed_mm_s) override;
   bool grasp(const hal::GraspRequest& request) override;
   bool release(float width_mm, float speed_mm_s) override;
+  // Works in every state: a referenced drive is halted (0x010F) and stays enabled; otherwise
+  // (bring-up running, after a fault, never referenced) the configured safe-state command is
+  // sent. Ignored while the master is already making the drive safe after a fault.
   void stop() override;
   // Ends the session on purpose, as an action (busy() until done; the result is in state()):
   //  Hold:    the jaws keep their position and grip force after the master goes away: the

@@ -22,6 +22,7 @@ constexpr Entry IdentityVendor{0x1018, 1};          // u32
 constexpr Entry IdentityProduct{0x1018, 2};         // u32
 constexpr std::uint16_t TpdoCommunication1 = 0x1800;  // sub 1 COB-ID, 2 type, 3 inhibit (100 us), 5 event timer
 constexpr std::uint16_t TpdoMapping1 = 0x1A00;        // sub 0 count, sub 1.. (index << 16 | sub << 8 | bits)
+constexpr std::uint32_t kPdoInvalid = 0x80000000u;    // COB-ID bit 31: the PDO does not exist
 
 // CiA 402.
 constexpr Entry AbortConnectionOption{0x6007, 0};   // i16: 0 no action, 1 fault, 2 disable voltage, 3 quick stop
