@@ -166,3 +166,26 @@ TEST_CASE("a session that cannot open its interface says why in one line", "[tra
   CHECK_FALSE(session.open("vcan0", config, 100));
   CHECK(std::string(session.error()) == "CAN node id 0 is outside 1..127");
 }
+
+namespace {
+
+// Whether the kernel's CAN_RAW filter list lets a standard data frame with `id` through.
+bool passes(const struct can_filter* filters, int count, canid_t id) {
+  for (int i = 0; i < count; ++i)
+    if ((id & filters[i].can_mask) == (filters[i].can_id & filters[i].can_mask)) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("the master's receive filters pass every service it uses, for its node only", "[socketcan]") {
+  struct can_filter filters[4];
+  const int count = socketcan::receive_filters(12, socketcan::CanRole::Master, filters);
+  CHECK(passes(filters, count, 0x58C));  // SDO answers
+  CHECK(passes(filters, count, 0x08C));  // EMCY
+  CHECK(passes(filters, count, 0x70C));  // heartbeat
+  CHECK(passes(filters, count, 0x18C));  // TPDO1: statusword + position while idle
+  CHECK_FALSE(passes(filters, count, 0x18D));
+  CHECK_FALSE(passes(filters, count, 0x58D));
+  CHECK_FALSE(passes(filters, count, 0x60C));  // our own requests are not echoed back
+}

@@ -21,7 +21,9 @@ namespace {
 
 constexpr canid_t kExactStandardId = CAN_SFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG;
 
-int fill_filters(std::uint8_t node, CanRole role, struct can_filter* filters) {
+}  // namespace
+
+int receive_filters(std::uint8_t node, CanRole role, struct can_filter* filters) {
   using namespace canopen;
   if (role == CanRole::Master) {
     filters[0] = {sdo_response_cob_id(node), kExactStandardId};
@@ -37,6 +39,8 @@ int fill_filters(std::uint8_t node, CanRole role, struct can_filter* filters) {
   }
   return 0;
 }
+
+namespace {
 
 bool explain(char* error, std::uint32_t size, const char* iface, const char* what, int err) {
   std::snprintf(error, size, "cannot open CAN interface '%s': %s (%s)", iface, what, std::strerror(err));
@@ -83,7 +87,7 @@ bool open_socketcan(const char* iface, std::uint8_t node, CanRole role, FdCanTra
   }
 
   struct can_filter filters[4];
-  const int count = fill_filters(node, role, filters);
+  const int count = receive_filters(node, role, filters);
   if (count > 0 && ::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, filters, count * sizeof filters[0]) < 0) {
     return explain(error, error_size, iface, "setting receive filters failed", errno);
   }

@@ -5,6 +5,8 @@
 
 #include "quadgrasp/socketcan/fd_can_transport.hpp"
 
+struct can_filter;
+
 namespace quadgrasp::socketcan {
 
 // Which frames a socket receives (besides error frames).
@@ -13,6 +15,10 @@ enum class CanRole : std::uint8_t {
   Device,  // node N itself: NMT, its SDO requests, and every heartbeat (to watch the master's)
   Monitor, // everything
 };
+
+// The CAN_RAW receive filters of `role` for node `node`, written into `filters` (room for 4);
+// returns how many (0: receive everything).
+int receive_filters(std::uint8_t node, CanRole role, struct can_filter* filters);
 
 // Opens `iface` for `role` of node `node`. On failure returns false and writes one line for a
 // person into `error` (no such interface; no CAN support in the kernel; permission denied ...).
