@@ -29,7 +29,8 @@ int receive_filters(std::uint8_t node, CanRole role, struct can_filter* filters)
     filters[0] = {sdo_response_cob_id(node), kExactStandardId};
     filters[1] = {emcy_cob_id(node), kExactStandardId};
     filters[2] = {heartbeat_cob_id(node), kExactStandardId};
-    return 3;
+    filters[3] = {tpdo_cob_id(node), kExactStandardId};  // statusword + position while idle
+    return 4;
   }
   if (role == CanRole::Device) {
     filters[0] = {kNmtCobId, kExactStandardId};

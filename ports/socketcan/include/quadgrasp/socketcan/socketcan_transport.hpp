@@ -11,7 +11,7 @@ namespace quadgrasp::socketcan {
 
 // Which frames a socket receives (besides error frames).
 enum class CanRole : std::uint8_t {
-  Master,  // a master of node N: its SDO answers, EMCY and heartbeat
+  Master,  // a master of node N: its SDO answers, EMCY, heartbeat and TPDO1
   Device,  // node N itself: NMT, its SDO requests, and every heartbeat (to watch the master's)
   Monitor, // everything
 };
