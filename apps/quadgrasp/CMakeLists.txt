@@ -1,4 +1,4 @@
-# quadgrasp: the command line (plan, batch, pick). See docs/host-port.md.
+# quadgrasp: the command line (plan, batch, pick, watch). See docs/host-port.md.
 add_executable(quadgrasp
   main.cpp
   help_text.cpp
@@ -10,12 +10,14 @@ add_executable(quadgrasp
   json_output.cpp
   summary_text.cpp
   csv_output.cpp
+  camera_options.cpp
   plan_command.cpp
+  watch_command.cpp
   batch_command.cpp
   pick_command.cpp
   pick_sequence.cpp
   pick_over_can.cpp
 )
-target_link_libraries(quadgrasp PRIVATE quadgrasp_host quadgrasp_socketcan quadgrasp_hal quadgrasp_core)
+target_link_libraries(quadgrasp PRIVATE quadgrasp_host quadgrasp_v4l2 quadgrasp_socketcan quadgrasp_hal quadgrasp_core)
 target_compile_definitions(quadgrasp PRIVATE QUADGRASP_VERSION="${PROJECT_VERSION}")
 target_compile_options(quadgrasp PRIVATE -Werror)

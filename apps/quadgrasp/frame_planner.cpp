@@ -15,12 +15,14 @@ FramePlanner::FramePlanner()
     : workspace_(std::make_unique<Workspace>()), frame_pixels_(kMaxPixels) {}
 
 bool FramePlanner::plan_next(hal::Camera& camera, const std::string& path_for_errors,
-                             const PlanSettings& settings, PlanRecord& record) {
+                             const PlanSettings& settings, PlanRecord& record,
+                             std::uint32_t timeout_ms) {
   record = PlanRecord{};
   frame_ = ImageView{};
   const hal::CaptureStatus captured =
-      camera.capture(frame_pixels_.data(), frame_pixels_.size(), frame_, 0);
+      camera.capture(frame_pixels_.data(), frame_pixels_.size(), frame_, timeout_ms);
   if (captured == hal::CaptureStatus::EndOfStream) return false;
+  record.capture_status = captured;
   // A file camera knows which file it read; another camera is named by the caller.
   const auto* files = dynamic_cast<const host::FileCamera*>(&camera);
   record.path = files ? files->current_path() : path_for_errors;

@@ -20,6 +20,7 @@ struct PlanRecord {
   bool read = false;            // the frame was read; `result` is valid
   host::PgmStatus read_status = host::PgmStatus::Ok;
   std::string read_error;       // one line when !read
+  hal::CaptureStatus capture_status = hal::CaptureStatus::Ok;
   int width = 0;
   int height = 0;
   PlanResult result;
@@ -30,9 +31,10 @@ class FramePlanner {
  public:
   FramePlanner();
 
-  // Captures the next frame from `camera` and plans on it. False at the end of the stream.
+  // Captures the next frame from `camera`, waiting up to `timeout_ms` for it, and plans on it.
+  // False at the end of the stream.
   bool plan_next(hal::Camera& camera, const std::string& path_for_errors,
-                 const PlanSettings& settings, PlanRecord& record);
+                 const PlanSettings& settings, PlanRecord& record, std::uint32_t timeout_ms = 0);
 
   // Pictures of the last plan. Throw CliError naming the file when it cannot be written.
   void write_overlay(const std::string& path, const PlanRecord& record,

@@ -21,6 +21,12 @@ namespace quadgrasp::cli {
   "  --config FILE       settings from FILE: 'key = value' lines with the option names\n"      \
   "                      above (max-opening = 40mm), '#' comments; the command line wins\n"
 
+#define QUADGRASP_CAMERA_OPTIONS                                                               \
+  "Camera (Video4Linux2, GREY or YUYV; docs/camera.md):\n"                                     \
+  "  --camera DEV        plan on frames of the camera DEV (e.g. /dev/video0)\n"               \
+  "  --camera-size WxH   ask the camera for this frame size (default: as it is set)\n"         \
+  "  --camera-timeout MS longest wait for a frame (default 2000)\n"
+
 #define QUADGRASP_EXIT_STATUS                                                                  \
   "Exit status:\n"                                                                              \
   "  0  a grasp was planned\n"                                                                  \
@@ -34,6 +40,9 @@ const char* const kMainHelp =
     "Usage:\n"
     "  quadgrasp plan IMAGE.pgm [options]           plan one image, print a summary or --json\n"
     "  quadgrasp batch DIR|FILES... [options]       plan many images, print a summary\n"
+    "  quadgrasp plan --camera /dev/videoN [options] plan the next frame of a camera\n"
+    "  quadgrasp watch --camera /dev/videoN [options]\n"
+    "                                               plan every frame, one line a frame\n"
     "  quadgrasp pick IMAGE.pgm --mm-per-px S --sim [options]\n"
     "                                               plan, then grasp with a simulated gripper\n"
     "  quadgrasp --help | COMMAND --help | --version\n"
@@ -45,8 +54,9 @@ const char* const kMainHelp =
 
 const char* const kPlanHelp =
     "Usage: quadgrasp plan IMAGE.pgm [options]\n"
+    "       quadgrasp plan --camera /dev/videoN [options]\n"
     "\n"
-    "Plans one grasp on IMAGE.pgm and prints a short summary.\n"
+    "Plans one grasp on IMAGE.pgm, or on the next frame of a camera, and prints a short summary.\n"
     "\n"
     "Output:\n"
     "  --json              print exactly one JSON object instead (docs/host-port.md):\n"
@@ -57,7 +67,9 @@ const char* const kPlanHelp =
     "  --overlay-windows   also draw the quadtree windows examined, one colour per level\n"
     "  --encoded OUT.pgm   the boundary image: 0 outside, 255 inside, 1..254 the boundary's\n"
     "                      orientation\n"
-    "\n" QUADGRASP_PLANNER_OPTIONS "\n" QUADGRASP_EXIT_STATUS;
+    "\n" QUADGRASP_CAMERA_OPTIONS "\n" QUADGRASP_PLANNER_OPTIONS "\n" QUADGRASP_EXIT_STATUS
+    "     (a camera: no such device, not a capture device, format not offered, no frame in\n"
+    "     time, device gone)\n";
 
 const char* const kBatchHelp =
     "Usage: quadgrasp batch DIR|FILES... [options]\n"
@@ -99,5 +111,25 @@ const char* const kPickHelp =
     "  1  no grasp planned, or the jaws closed on nothing\n"
     "  2  bad input or usage\n"
     "  3  the gripper faulted or the grasp failed\n";
+
+const char* const kWatchHelp =
+    "Usage: quadgrasp watch --camera /dev/videoN [options]\n"
+    "\n"
+    "Plans every frame of a live camera and prints one line a frame: its number, the status\n"
+    "(ok, no_grasp, no_part, clipped, error), the grasp (centre, angle, width, cost), the\n"
+    "latency from the frame's capture to the end of its plan, and the plan's own time. Stops\n"
+    "after --frames N, or on SIGINT (Ctrl-C) or SIGTERM, then prints a summary on stderr.\n"
+    "\n"
+    "Output:\n"
+    "  --frames N          stop after N frames (default: run until stopped)\n"
+    "  --json              one 'plan --json' object a frame, with \"frame\" and \"latency_ms\"\n"
+    "  --overlay OUT.ppm   rewrite OUT.ppm with the picture of every Nth frame's plan\n"
+    "  --overlay-every N   N for --overlay (default 1)\n"
+    "\n" QUADGRASP_CAMERA_OPTIONS "\n" QUADGRASP_PLANNER_OPTIONS
+    "\n"
+    "Exit status:\n"
+    "  0  stopped after --frames N, or by a signal (whatever each frame's outcome)\n"
+    "  2  bad usage, the camera could not be opened, or it failed: no frame within the\n"
+    "     timeout, device gone mid-stream, frame too large (one line on stderr)\n";
 
 }  // namespace quadgrasp::cli

@@ -31,6 +31,7 @@ int dispatch(const std::vector<std::string>& words) {
   if (command == "plan") return run_plan(rest);
   if (command == "batch") return run_batch(rest);
   if (command == "pick") return run_pick(rest);
+  if (command == "watch") return run_watch(rest);
   throw CliError("unknown command '" + command + "' (try: quadgrasp --help)");
 }
 

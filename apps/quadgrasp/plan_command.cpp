@@ -1,7 +1,8 @@
-// quadgrasp plan IMAGE.pgm [options]
+// quadgrasp plan IMAGE.pgm [options], or plan --camera /dev/videoN: the next frame of a camera
 #include <cstdio>
 
 #include "arguments.hpp"
+#include "camera_options.hpp"
 #include "cli_error.hpp"
 #include "commands.hpp"
 #include "frame_planner.hpp"
@@ -16,6 +17,7 @@ namespace {
 
 struct PlanCommand {
   std::string image;
+  CameraOptions camera;
   PlanSettingsBuilder settings;
   bool json = false;
   std::string overlay;
@@ -32,6 +34,7 @@ bool parse(const std::vector<std::string>& words, PlanCommand& command) {
       return false;
     }
     if (command.settings.take(word, arguments)) continue;
+    if (command.camera.take(word, arguments)) continue;
     if (word == "--json") command.json = true;
     else if (word == "--overlay") command.overlay = arguments.value(word);
     else if (word == "--overlay-windows") command.overlay_windows = true;
@@ -40,7 +43,10 @@ bool parse(const std::vector<std::string>& words, PlanCommand& command) {
     else if (command.image.empty()) command.image = word;
     else throw CliError("plan: one image at a time (use 'quadgrasp batch' for '" + word + "')");
   }
-  if (command.image.empty()) throw CliError("plan: no image given (quadgrasp plan IMAGE.pgm)");
+  if (!command.camera.device.empty() && !command.image.empty())
+    throw CliError("plan: an image or --camera, not both");
+  if (command.image.empty() && command.camera.device.empty())
+    throw CliError("plan: no image given (quadgrasp plan IMAGE.pgm, or --camera /dev/videoN)");
   if (command.overlay_windows && command.overlay.empty())
     throw CliError("plan: --overlay-windows needs --overlay OUT.ppm");
   return true;
@@ -54,9 +60,15 @@ int run_plan(const std::vector<std::string>& words) {
   const PlanSettings settings = command.settings.resolve();
 
   FramePlanner planner;
-  host::FileCamera camera({command.image});
   PlanRecord record;
-  planner.plan_next(camera, command.image, settings, record);
+  if (command.camera.device.empty()) {
+    host::FileCamera camera({command.image});
+    planner.plan_next(camera, command.image, settings, record);
+  } else {
+    v4l2::V4l2Camera camera;
+    command.camera.open(camera);
+    planner.plan_next(camera, command.camera.device, settings, record, command.camera.timeout_ms);
+  }
   const PlanOutcome outcome = outcome_of(record);
 
   // Pictures first: if one cannot be written that is the error to report, not the plan.
