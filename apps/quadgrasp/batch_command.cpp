@@ -121,7 +121,7 @@ int run_batch(const std::vector<std::string>& words) {
   host::FileCamera camera(paths);
   Tally tally;
   PlanRecord record;
-  while (planner.plan_next(camera, "", settings, record)) {
+  while (planner.plan_next(camera, settings, record)) {
     tally.add(record);
     csv.write(csv_row(record, settings.mm_per_px));
     jsonl.write(plan_json(record, settings.mm_per_px) + "\n");

@@ -23,11 +23,9 @@ bool FramePlanner::plan_next(hal::Camera& camera, const std::string& path_for_er
       camera.capture(frame_pixels_.data(), frame_pixels_.size(), frame_, timeout_ms);
   if (captured == hal::CaptureStatus::EndOfStream) return false;
   record.capture_status = captured;
-  // A file camera knows which file it read; another camera is named by the caller.
-  const auto* files = dynamic_cast<const host::FileCamera*>(&camera);
-  record.path = files ? files->current_path() : path_for_errors;
+  record.path = path_for_errors;
   if (captured != hal::CaptureStatus::Ok) {
-    record.read_status = files ? files->last_read().status : host::PgmStatus::CannotOpen;
+    record.read_status = host::PgmStatus::CannotOpen;
     record.read_error = camera.error();
     return true;
   }
@@ -42,6 +40,17 @@ bool FramePlanner::plan_next(hal::Camera& camera, const std::string& path_for_er
   }
   const auto stop = std::chrono::steady_clock::now();
   record.time_us = std::chrono::duration<double, std::micro>(stop - start).count();
+  return true;
+}
+
+// No dynamic_cast to tell the cameras apart: ports built without RTTI (ports/v4l2) have no
+// type information for it, and the cast crashed on a live camera.
+bool FramePlanner::plan_next(host::FileCamera& files, const PlanSettings& settings,
+                             PlanRecord& record) {
+  if (!plan_next(files, std::string(), settings, record)) return false;
+  // A file camera knows which file it read and why it could not.
+  record.path = files.current_path();
+  if (!record.read) record.read_status = files.last_read().status;
   return true;
 }
 

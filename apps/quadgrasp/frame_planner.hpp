@@ -7,6 +7,7 @@
 
 #include "plan_settings.hpp"
 #include "quadgrasp/hal/camera.hpp"
+#include "quadgrasp/host/file_camera.hpp"
 #include "quadgrasp/host/overlay.hpp"
 #include "quadgrasp/host/pgm_reader.hpp"
 #include "quadgrasp/plan_result.hpp"
@@ -35,6 +36,8 @@ class FramePlanner {
   // False at the end of the stream.
   bool plan_next(hal::Camera& camera, const std::string& path_for_errors,
                  const PlanSettings& settings, PlanRecord& record, std::uint32_t timeout_ms = 0);
+  // The same for files: the record names the file read, and the PGM reader's status.
+  bool plan_next(host::FileCamera& files, const PlanSettings& settings, PlanRecord& record);
 
   // Pictures of the last plan. Throw CliError naming the file when it cannot be written.
   void write_overlay(const std::string& path, const PlanRecord& record,

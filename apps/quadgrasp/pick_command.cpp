@@ -110,7 +110,7 @@ int run_pick(const std::vector<std::string>& words) {
   FramePlanner planner;
   host::FileCamera camera({command.image});
   PlanRecord record;
-  planner.plan_next(camera, command.image, settings, record);
+  planner.plan_next(camera, settings, record);
   if (!record.read) throw CliError(record.read_error);
   const PlanOutcome outcome = outcome_of(record);
   if (record.result.status != Status::Ok) {

@@ -63,7 +63,7 @@ int run_plan(const std::vector<std::string>& words) {
   PlanRecord record;
   if (command.camera.device.empty()) {
     host::FileCamera camera({command.image});
-    planner.plan_next(camera, command.image, settings, record);
+    planner.plan_next(camera, settings, record);
   } else {
     v4l2::V4l2Camera camera;
     command.camera.open(camera);
