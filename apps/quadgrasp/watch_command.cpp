@@ -125,11 +125,12 @@ struct Tally {
     latency_sum_ms += latency_ms;
     if (latency_ms > latency_max_ms) latency_max_ms = latency_ms;
   }
-  void print(std::uint64_t dropped) const {
+  void print(std::uint64_t dropped, std::uint64_t skipped) const {
     std::fprintf(stderr,
-                 "watched %ld frames: %ld ok, %ld no grasp, %ld errors, %llu dropped by the "
-                 "driver; latency mean %.2f ms, max %.2f ms\n",
+                 "watched %ld frames: %ld ok, %ld no grasp, %ld errors; %llu dropped by the "
+                 "driver, %llu skipped for a newer one; latency mean %.2f ms, max %.2f ms\n",
                  frames, ok, no_grasp, errors, static_cast<unsigned long long>(dropped),
+                 static_cast<unsigned long long>(skipped),
                  planned > 0 ? latency_sum_ms / planned : 0.0, latency_max_ms);
   }
 };
@@ -169,7 +170,7 @@ int run_watch(const std::vector<std::string>& words) {
       planner.write_overlay(command.overlay, record, settings.config.gripper, overlay);
     }
   }
-  tally.print(camera.frames_dropped());
+  tally.print(camera.frames_dropped(), camera.frames_skipped());
   if (std::ferror(stdout)) throw CliError("stdout: write failed");
   return exit_status;
 }

@@ -16,16 +16,24 @@ constexpr std::uint32_t kPage = 4096;
 FakeDriver::FakeDriver()
     : capabilities(V4L2_CAP_VIDEO_CAPTURE | V4L2_CAP_STREAMING),
       formats{V4L2_PIX_FMT_YUYV, V4L2_PIX_FMT_GREY},
-      current_format(V4L2_PIX_FMT_YUYV) {}
+      current_format(V4L2_PIX_FMT_YUYV) {
+  filled_.reserve(64);
+}
 
 std::uint32_t FakeDriver::bytes_per_line() const {
   return width * (current_format == V4L2_PIX_FMT_YUYV ? 2 : 1) + line_padding;
 }
 
-void FakeDriver::push_frame(std::vector<std::uint8_t> bytes, std::int64_t time_ns,
+void FakeDriver::push_frame(const std::vector<std::uint8_t>& bytes, std::int64_t time_ns,
                             std::uint32_t sequence_step, bool corrupt) {
   next_sequence_ += sequence_step;
-  frames_.push_back({std::move(bytes), time_ns, next_sequence_ - 1, corrupt});
+  if (!streaming || queued_.empty()) return;  // no buffer to fill: the frame is lost
+  const std::uint32_t index = queued_.front();
+  queued_.pop_front();
+  std::vector<std::uint8_t>& target = memory_[index];
+  const std::size_t used = std::min(bytes.size(), target.size());
+  std::copy(bytes.begin(), bytes.begin() + static_cast<long>(used), target.begin());
+  filled_.push_back({index, static_cast<std::uint32_t>(used), time_ns, next_sequence_ - 1, corrupt});
 }
 
 int FakeDriver::open(const char*) {
@@ -67,7 +75,7 @@ int FakeDriver::poll(int, int timeout_ms, short& events) {
     events = POLLERR | POLLHUP;
     return 1;
   }
-  if (!frames_.empty() && !queued_.empty() && streaming) {
+  if (!filled_.empty() && streaming) {
     events = POLLIN;
     return 1;
   }
@@ -163,6 +171,7 @@ int FakeDriver::ioctl(int, unsigned long request, void* argument) {
       log.push_back("STREAMOFF");
       streaming = false;
       queued_.clear();
+      filled_.clear();
       std::fill(owned_by_driver_.begin(), owned_by_driver_.end(), false);
       return 0;
   }
@@ -171,21 +180,16 @@ int FakeDriver::ioctl(int, unsigned long request, void* argument) {
 }
 
 int FakeDriver::dequeue(void* argument) {
-  if (!streaming || frames_.empty() || queued_.empty()) {
+  if (!streaming || filled_.empty()) {
     errno = EAGAIN;
     return -1;
   }
-  const std::uint32_t index = queued_.front();
-  queued_.pop_front();
-  owned_by_driver_[index] = false;
-  Frame frame = std::move(frames_.front());
-  frames_.pop_front();
-  std::vector<std::uint8_t>& target = memory_[index];
-  const std::size_t used = std::min(frame.bytes.size(), target.size());
-  std::copy(frame.bytes.begin(), frame.bytes.begin() + used, target.begin());
+  const Filled frame = filled_.front();
+  filled_.erase(filled_.begin());
+  owned_by_driver_[frame.index] = false;
   auto* buffer = static_cast<v4l2_buffer*>(argument);
-  buffer->index = index;
-  buffer->bytesused = static_cast<std::uint32_t>(used);
+  buffer->index = frame.index;
+  buffer->bytesused = frame.bytes_used;
   buffer->sequence = frame.sequence;
   buffer->flags = (monotonic_timestamps ? V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC
                                         : V4L2_BUF_FLAG_TIMESTAMP_UNKNOWN) |

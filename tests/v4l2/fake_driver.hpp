@@ -25,8 +25,9 @@ class FakeDriver final : public v4l2::DeviceCalls {
 
   FakeDriver();
 
-  // A frame the "sensor" takes at `time_ns`; it lands in the next queued buffer.
-  void push_frame(std::vector<std::uint8_t> bytes, std::int64_t time_ns = 0,
+  // A frame the "sensor" takes at `time_ns`: it fills the oldest queued buffer at once, as a
+  // driver does, or is lost when the camera has none queued. Allocates nothing.
+  void push_frame(const std::vector<std::uint8_t>& bytes, std::int64_t time_ns = 0,
                   std::uint32_t sequence_step = 1, bool corrupt = false);
   void unplug() { gone_ = true; }
 
@@ -51,8 +52,9 @@ class FakeDriver final : public v4l2::DeviceCalls {
   std::uint32_t image_bytes() const { return bytes_per_line() * height; }
 
  private:
-  struct Frame {
-    std::vector<std::uint8_t> bytes;
+  struct Filled {
+    std::uint32_t index;
+    std::uint32_t bytes_used;
     std::int64_t time_ns;
     std::uint32_t sequence;
     bool corrupt;
@@ -62,7 +64,7 @@ class FakeDriver final : public v4l2::DeviceCalls {
   std::vector<std::vector<std::uint8_t>> memory_;
   std::deque<std::uint32_t> queued_;
   std::vector<bool> owned_by_driver_;
-  std::deque<Frame> frames_;
+  std::vector<Filled> filled_;  // reserved: taking and handing back frames allocates nothing
   std::uint32_t next_sequence_ = 0;
   bool gone_ = false;
 };

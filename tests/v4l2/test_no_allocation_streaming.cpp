@@ -34,18 +34,22 @@ TEST_CASE("v4l2: capturing, timing out and refusing frames allocate nothing") {
   driver.poll_timeouts_ms.reserve(64);
   quadgrasp::v4l2::V4l2Camera camera(driver);
   REQUIRE(camera.open("/dev/video0") == quadgrasp::v4l2::OpenStatus::Ok);
+  std::vector<std::vector<std::uint8_t>> frames;
   for (int n = 0; n < 12; ++n)
-    driver.push_frame(std::vector<std::uint8_t>(driver.image_bytes(), static_cast<std::uint8_t>(n)));
+    frames.emplace_back(driver.image_bytes(), static_cast<std::uint8_t>(n));
   std::vector<std::uint8_t> buffer(driver.width * driver.height);
   quadgrasp::ImageView frame;
 
   counting = true;
   allocations = 0;
   int ok = 0;
-  for (int n = 0; n < 10; ++n)
+  for (int n = 0; n < 10; ++n) {
+    driver.push_frame(frames[n]);
+    if (n % 3 == 0) driver.push_frame(frames[n]);  // two ready: the older one is handed back
     ok += camera.capture(buffer.data(), buffer.size(), frame, 50) == quadgrasp::hal::CaptureStatus::Ok;
+  }
+  driver.push_frame(frames[10]);
   const auto too_large = camera.capture(buffer.data(), 10, frame, 50);
-  camera.capture(buffer.data(), buffer.size(), frame, 50);
   const auto timeout = camera.capture(buffer.data(), buffer.size(), frame, 50);
   counting = false;
 

@@ -106,10 +106,29 @@ TEST_CASE("v4l2: gaps in the driver's sequence numbers count as dropped frames")
   std::vector<std::uint8_t> buffer(64 * 48);
   ImageView frame;
   driver.push_frame(driver_frame(driver, 0));
+  REQUIRE(camera.capture(buffer.data(), buffer.size(), frame, 100) == CaptureStatus::Ok);
   driver.push_frame(driver_frame(driver, 1), 0, 4);  // three frames lost before this one
   REQUIRE(camera.capture(buffer.data(), buffer.size(), frame, 100) == CaptureStatus::Ok);
-  REQUIRE(camera.capture(buffer.data(), buffer.size(), frame, 100) == CaptureStatus::Ok);
   CHECK(camera.frames_dropped() == 3);
+}
+
+TEST_CASE("v4l2: of the frames ready, the newest is planned; the older go back unplanned") {
+  FakeDriver driver;
+  V4l2Camera camera(driver);
+  REQUIRE(camera.open("/dev/video0") == OpenStatus::Ok);
+  std::vector<std::uint8_t> buffer(64 * 48);
+  ImageView frame;
+  for (int n = 0; n < 3; ++n) driver.push_frame(driver_frame(driver, n), 1000000 + n * 1000);
+  REQUIRE(camera.capture(buffer.data(), buffer.size(), frame, 100) == CaptureStatus::Ok);
+  CHECK(frame_is(frame, driver, 2));
+  CHECK(camera.frame_time_ns() == 1002000);
+  CHECK(camera.frames_skipped() == 2);
+  CHECK(camera.frames_dropped() == 0);
+  // Every buffer went back to the driver: a full ring's worth of frames can land again.
+  for (int n = 3; n < 3 + 4; ++n) driver.push_frame(driver_frame(driver, n), 1000000 + n * 1000);
+  REQUIRE(camera.capture(buffer.data(), buffer.size(), frame, 100) == CaptureStatus::Ok);
+  CHECK(frame_is(frame, driver, 6));
+  CHECK(camera.frames_skipped() == 5);
 }
 
 TEST_CASE("v4l2: a wait without a frame ends at its deadline with Timeout") {
@@ -226,8 +245,8 @@ TEST_CASE("v4l2: a frame the driver marks corrupt is BadFrame and the stream goe
   std::vector<std::uint8_t> buffer(64 * 48);
   ImageView frame;
   driver.push_frame(driver_frame(driver, 0), 0, 1, true);
-  driver.push_frame(driver_frame(driver, 1));
   CHECK(camera.capture(buffer.data(), buffer.size(), frame, 100) == CaptureStatus::BadFrame);
+  driver.push_frame(driver_frame(driver, 1));
   REQUIRE(camera.capture(buffer.data(), buffer.size(), frame, 100) == CaptureStatus::Ok);
   CHECK(frame_is(frame, driver, 1));
 }

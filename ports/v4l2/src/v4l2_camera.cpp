@@ -53,6 +53,7 @@ OpenStatus V4l2Camera::open(const char* path, const CameraRequest& request) {
   error_[0] = '\0';
   sequence_known_ = false;
   frames_dropped_ = 0;
+  frames_skipped_ = 0;
   fd_ = calls_.open(path);
   if (fd_ < 0) {
     const int error = errno;
@@ -239,6 +240,7 @@ hal::CaptureStatus V4l2Camera::capture(std::uint8_t* buffer, std::size_t capacit
     dequeued.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
     dequeued.memory = V4L2_MEMORY_MMAP;
     if (calls_.ioctl(fd_, VIDIOC_DQBUF, &dequeued) == 0) {
+      if (!take_newest(dequeued)) break;
       if (dequeued.index >= buffer_count_)
         return fail_capture(hal::CaptureStatus::DeviceError,
                             "the driver returned buffer %u of %zu", dequeued.index, buffer_count_);
@@ -312,6 +314,21 @@ hal::CaptureStatus V4l2Camera::take_frame(std::uint32_t index, std::uint32_t byt
     frame.stride = static_cast<int>(width_);
   }
   return status;
+}
+
+// Frames queue up while the planner works; planning the oldest would add their age to the
+// latency, so older frames go back to the driver and the newest ready one is taken.
+bool V4l2Camera::take_newest(v4l2_buffer& dequeued) {
+  for (;;) {
+    v4l2_buffer newer{};
+    newer.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+    newer.memory = V4L2_MEMORY_MMAP;
+    if (calls_.ioctl(fd_, VIDIOC_DQBUF, &newer) != 0) return errno == EAGAIN;
+    if (dequeued.index >= buffer_count_ || !requeue(dequeued.index)) return false;
+    note_sequence(dequeued.sequence);
+    ++frames_skipped_;
+    dequeued = newer;
+  }
 }
 
 void V4l2Camera::note_sequence(std::uint32_t sequence) {

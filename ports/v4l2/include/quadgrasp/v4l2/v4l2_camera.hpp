@@ -1,13 +1,16 @@
 #pragma once
 // A live camera over Video4Linux2: memory-mapped streaming through a fixed ring of driver
 // buffers, GREY or YUYV frames (the planner gets the luma), a deadline on every wait. Opening
-// sets everything up; capturing allocates nothing and copies one frame into the caller's buffer.
+// sets everything up; capturing allocates nothing and copies the newest ready frame into the
+// caller's buffer.
 // Every failure leaves one line in error() that names the device and the problem.
 #include <array>
 #include <cstddef>
 #include <cstdint>
 
 #include "quadgrasp/hal/camera.hpp"
+
+struct v4l2_buffer;
 #include "quadgrasp/v4l2/device_calls.hpp"
 #include "quadgrasp/v4l2/luma.hpp"
 
@@ -63,6 +66,8 @@ class V4l2Camera final : public hal::Camera {
   std::int64_t frame_time_ns() const { return frame_time_ns_; }
   // Frames the driver dropped before the last one (gaps in its sequence numbers), in all.
   std::uint64_t frames_dropped() const { return frames_dropped_; }
+  // Frames that were ready but older than the one captured, handed back unplanned, in all.
+  std::uint64_t frames_skipped() const { return frames_skipped_; }
 
  private:
   struct MappedBuffer {
@@ -81,6 +86,7 @@ class V4l2Camera final : public hal::Camera {
   hal::CaptureStatus take_frame(std::uint32_t index, std::uint32_t bytes_used,
                                 std::uint8_t* buffer, std::size_t capacity, ImageView& frame);
   bool requeue(std::uint32_t index);
+  bool take_newest(v4l2_buffer& dequeued);
   void note_sequence(std::uint32_t sequence);
 
   DeviceCalls& calls_;
@@ -98,6 +104,7 @@ class V4l2Camera final : public hal::Camera {
   bool sequence_known_ = false;
   std::uint32_t last_sequence_ = 0;
   std::uint64_t frames_dropped_ = 0;
+  std::uint64_t frames_skipped_ = 0;
 };
 
 }  // namespace quadgrasp::v4l2
