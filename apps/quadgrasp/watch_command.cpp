@@ -36,10 +36,10 @@ bool parse(const std::vector<std::string>& words, WatchCommand& command) {
     if (command.settings.take(word, arguments)) continue;
     if (command.camera.take(word, arguments)) continue;
     if (word == "--json") command.json = true;
-    else if (word == "--frames") command.frames = parse_integer(word, arguments.value(word), 1, 1L << 40);
+    else if (word == "--frames") command.frames = parse_integer(word, arguments.value(word), 1, 1000000000L);
     else if (word == "--overlay") command.overlay = arguments.value(word);
     else if (word == "--overlay-every")
-      command.overlay_every = parse_integer(word, arguments.value(word), 1, 1L << 40);
+      command.overlay_every = parse_integer(word, arguments.value(word), 1, 1000000000L);
     else if (arguments.is_option(word)) throw CliError("watch: unknown option '" + word + "'");
     else throw CliError("watch: images are planned with 'quadgrasp plan', not '" + word + "'");
   }

@@ -9,12 +9,17 @@ using namespace quadgrasp::test;
 
 namespace {
 
-void check_one_line(const CliRun& r, const std::string& expected) {
+void check_one_line_starting(const CliRun& r, const std::string& expected_start) {
   INFO("stderr: " << r.err);
   CHECK(r.status == 2);
   REQUIRE(r.err_lines().size() == 1);
-  CHECK(r.err_lines()[0] == expected);
+  CHECK(r.err_lines()[0].rfind(expected_start, 0) == 0);
   CHECK(r.out.empty());
+}
+
+void check_one_line(const CliRun& r, const std::string& expected) {
+  check_one_line_starting(r, expected);
+  CHECK(r.err_lines()[0] == expected);
 }
 
 }  // namespace
@@ -30,15 +35,16 @@ TEST_CASE("camera: a device that does not exist is 'no such device'", "[cli][cam
 
 TEST_CASE("camera: a character device that is not V4L2 is named as such", "[cli][camera]") {
   ScratchDir dir;
-  check_one_line(run_cli({"plan", "--camera", "/dev/null", "--json"}, dir),
-                 "quadgrasp: error: /dev/null: not a V4L2 device (Inappropriate ioctl for device)");
+  // The reason in brackets is the system's (qemu-user, for cross builds, gives its own).
+  check_one_line_starting(run_cli({"plan", "--camera", "/dev/null", "--json"}, dir),
+                          "quadgrasp: error: /dev/null: not a V4L2 device (");
 }
 
 TEST_CASE("camera: a regular file given as the camera is not a V4L2 device", "[cli][camera]") {
   ScratchDir dir;
   const CliRun r = run_cli({"watch", "--camera", data("silhouettes/coin-07.pgm")}, dir);
-  check_one_line(r, "quadgrasp: error: " + data("silhouettes/coin-07.pgm") +
-                        ": not a V4L2 device (Inappropriate ioctl for device)");
+  check_one_line_starting(r, "quadgrasp: error: " + data("silhouettes/coin-07.pgm") +
+                                 ": not a V4L2 device (");
 }
 
 TEST_CASE("camera: usage errors of plan --camera and watch", "[cli][camera]") {
@@ -50,7 +56,7 @@ TEST_CASE("camera: usage errors of plan --camera and watch", "[cli][camera]") {
   check_one_line(run_cli({"watch", "--camera", "/dev/null", "--overlay-every", "5"}, dir),
                  "quadgrasp: error: watch: --overlay-every needs --overlay OUT.ppm");
   check_one_line(run_cli({"watch", "--camera", "/dev/null", "--frames", "0"}, dir),
-                 "quadgrasp: error: --frames: 0 is out of range (1..1099511627776)");
+                 "quadgrasp: error: --frames: 0 is out of range (1..1000000000)");
   check_one_line(run_cli({"plan", "--camera", "/dev/null", "--camera-size", "640-480"}, dir),
                  "quadgrasp: error: --camera-size: '640-480' is not WIDTHxHEIGHT (e.g. 640x480)");
   check_one_line(run_cli({"plan", "--camera", "/dev/null", "--camera-timeout", "0"}, dir),
