@@ -10,6 +10,10 @@
 #       Copies the modules and everything they depend on (their depends= field, as modprobe
 #       would read it from modules.dep) into DEST, decompressed, and prints their names in an
 #       order insmod accepts.
+#   qemu_kernel_boot ROOT CONSOLE_TXT TIMEOUT_S
+#       Packs ROOT (with its /init) into an initramfs and boots the fetched kernel on it under
+#       QEMU's software emulation, the serial console (CR removed) into CONSOLE_TXT. Sets
+#       QEMU_EXIT (124: timed out). Returns 1 only when the initramfs cannot be built.
 
 qemu_kernel_fetch() {
   local cache=$1; shift
@@ -62,4 +66,16 @@ qemu_kernel_modules() {
   local module
   for module in "$@"; do add_module "$module" || return 1; done
   echo $order
+}
+
+qemu_kernel_boot() {
+  local root=$1 console=$2 limit=$3
+  (cd "$root" && find . | cpio -o -H newc --quiet | gzip -1) > "$root.initrd.gz" || return 1
+  rm -f "$console" "$root.console.log"  # a QEMU that never starts must not pass on a stale log
+  timeout --kill-after=10 "$limit" qemu-system-x86_64 -machine q35,accel=tcg -cpu max -smp 1 \
+    -m 512 -nodefaults -display none -no-reboot -serial "file:$root.console.log" \
+    -kernel "$QEMU_VMLINUZ" -initrd "$root.initrd.gz" -append "console=ttyS0 quiet panic=-1" </dev/null
+  QEMU_EXIT=$?
+  tr -d '\r' < "$root.console.log" > "$console" 2>/dev/null
+  return 0
 }

@@ -164,15 +164,9 @@ echo "WITNESS-BEGIN"; gzip -1 -c /log/captured.raw | base64; echo "WITNESS-END"
 poweroff -f
 INIT
 chmod +x "$R/init" "$R/checks.sh"
-(cd "$R" && find . | cpio -o -H newc --quiet | gzip -1) > "$WORK/initrd.gz" || fail "building the initramfs"
-
-rm -f "$WORK/console.log"
 start=$(date +%s)
-timeout --kill-after=10 180 qemu-system-x86_64 -machine q35,accel=tcg -cpu max -smp 1 -m 512 -nodefaults \
-  -display none -no-reboot -serial "file:$WORK/console.log" -kernel "$QEMU_VMLINUZ" -initrd "$WORK/initrd.gz" \
-  -append "console=ttyS0 quiet panic=-1" </dev/null
-qemu_rc=$?
-tr -d '\r' < "$WORK/console.log" > "$WORK/console.txt"
+qemu_kernel_boot "$R" "$WORK/console.txt" 180 || fail "building the initramfs"
+qemu_rc=$QEMU_EXIT
 sed '/^WITNESS-BEGIN/,/^WITNESS-END/d' "$WORK/console.txt" | grep -vE "^\[ *[0-9.]+\]"
 echo "QEMU ($QEMU_KERNEL_PKG) ran $(( $(date +%s) - start )) s, exit $qemu_rc"
 [ $qemu_rc -eq 124 ] && fail "QEMU timed out after 180 s"
