@@ -5,7 +5,7 @@ if(TARGET quadgrasp_v4l2)
   add_library(quadgrasp_fake_v4l2_driver STATIC fake_driver.cpp)
   target_link_libraries(quadgrasp_fake_v4l2_driver PUBLIC quadgrasp_v4l2)
 
-  add_executable(v4l2_tests test_luma.cpp test_v4l2_camera.cpp)
+  add_executable(v4l2_tests test_luma.cpp test_v4l2_camera.cpp test_random_drivers.cpp)
   target_link_libraries(v4l2_tests PRIVATE quadgrasp_fake_v4l2_driver quadgrasp_test_main)
   catch_discover_tests(v4l2_tests)
 

@@ -188,7 +188,7 @@ int FakeDriver::dequeue(void* argument) {
   filled_.erase(filled_.begin());
   owned_by_driver_[frame.index] = false;
   auto* buffer = static_cast<v4l2_buffer*>(argument);
-  buffer->index = frame.index;
+  buffer->index = rogue_index ? static_cast<std::uint32_t>(memory_.size()) + 3 : frame.index;
   buffer->bytesused = frame.bytes_used;
   buffer->sequence = frame.sequence;
   buffer->flags = (monotonic_timestamps ? V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC

@@ -22,6 +22,7 @@ class FakeDriver final : public v4l2::DeviceCalls {
   std::uint32_t line_padding = 0;           // bytesperline = width * bpp + padding
   std::uint32_t buffers_granted = 0;        // 0: as many as asked
   bool monotonic_timestamps = true;
+  bool rogue_index = false;                 // DQBUF answers with a buffer index it never had
 
   FakeDriver();
 
