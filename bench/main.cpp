@@ -5,6 +5,7 @@
 #include "frame_embedding.hpp"
 #include "image_file.hpp"
 #include "machine.hpp"
+#include "quadgrasp/version.hpp"
 
 using namespace quadgrasp::bench;
 
@@ -60,6 +61,10 @@ int run(BenchContext& context) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--version") {
+    std::cout << "quadgrasp-bench " << quadgrasp::kVersion << '\n';
+    return kExitOk;
+  }
   BenchOptions options;
   std::string error;
   if (!parse_command_line(argc, argv, options, error)) {

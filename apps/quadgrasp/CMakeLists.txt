@@ -17,5 +17,5 @@ add_executable(quadgrasp
   pick_over_can.cpp
 )
 target_link_libraries(quadgrasp PRIVATE quadgrasp_host quadgrasp_socketcan quadgrasp_hal quadgrasp_core)
-target_compile_definitions(quadgrasp PRIVATE QUADGRASP_VERSION="${PROJECT_VERSION}")
 target_compile_options(quadgrasp PRIVATE -Werror)
+quadgrasp_install_programs(quadgrasp)

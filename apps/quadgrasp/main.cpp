@@ -8,6 +8,7 @@
 #include "cli_error.hpp"
 #include "commands.hpp"
 #include "help_text.hpp"
+#include "quadgrasp/version.hpp"
 
 using namespace quadgrasp::cli;
 
@@ -25,7 +26,7 @@ int dispatch(const std::vector<std::string>& words) {
     return 0;
   }
   if (command == "--version") {
-    std::printf("quadgrasp %s\n", QUADGRASP_VERSION);
+    std::printf("quadgrasp %s\n", quadgrasp::kVersion);
     return 0;
   }
   if (command == "plan") return run_plan(rest);

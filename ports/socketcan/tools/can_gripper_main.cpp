@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "quadgrasp/socketcan/can_gripper_session.hpp"
+#include "quadgrasp/version.hpp"
 
 namespace {
 
@@ -43,6 +44,10 @@ int main(int argc, char** argv) {
     double value = 0;
     if (!std::strcmp(arg, "--help") || !std::strcmp(arg, "-h")) {
       std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (!std::strcmp(arg, "--version")) {
+      std::printf("quadgrasp-can-gripper %s\n", quadgrasp::kVersion);
       return 0;
     }
     if (arg[0] != '-') {

@@ -9,6 +9,7 @@
 #include "quadgrasp/gripper_sim/cia402_gripper_sim.hpp"
 #include "quadgrasp/socketcan/monotonic_clock.hpp"
 #include "quadgrasp/socketcan/socketcan_transport.hpp"
+#include "quadgrasp/version.hpp"
 
 namespace {
 
@@ -46,6 +47,10 @@ int main(int argc, char** argv) {
     const char* arg = argv[i];
     if (!std::strcmp(arg, "--help") || !std::strcmp(arg, "-h")) {
       std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (!std::strcmp(arg, "--version")) {
+      std::printf("quadgrasp-gripper-sim %s\n", quadgrasp::kVersion);
       return 0;
     }
     if (!std::strcmp(arg, "--boot-fault")) {
