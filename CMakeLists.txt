@@ -23,6 +23,9 @@ if(QUADGRASP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Install rules and the CMake package (docs/library.md).
+include(cmake/QuadgraspInstall.cmake)
+
 add_subdirectory(core)
 add_subdirectory(hal)
 # The CANopen master is OS-free: every build has it, the bare-metal firmware included.
@@ -42,4 +45,12 @@ if(QUADGRASP_BUILD_TESTS)
 endif()
 if(QUADGRASP_BUILD_BENCH AND QUADGRASP_BUILD_PORTS)
   add_subdirectory(bench)
+endif()
+
+quadgrasp_install_package()
+if(QUADGRASP_BUILD_PORTS)
+  # The bundled example images and gripper settings, with their sources and licences.
+  install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples COMPONENT programs
+          FILES_MATCHING PATTERN "*.pgm" PATTERN "*.conf" PATTERN "README.md"
+          PATTERN "consumer" EXCLUDE)
 endif()

@@ -55,7 +55,12 @@ target_compile_definitions(quadgrasp_bench_parts PRIVATE
 
 add_executable(quadgrasp-bench main.cpp)
 target_link_libraries(quadgrasp-bench PRIVATE quadgrasp_bench_parts)
-install(TARGETS quadgrasp-bench RUNTIME DESTINATION bin)
+quadgrasp_install_programs(quadgrasp-bench)
+# The silhouettes travel with an installed bench, which finds them relative to itself.
+install(FILES data/hammer-11.pgm data/horseshoe-11.pgm data/README.md
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/quadgrasp/bench COMPONENT programs)
+file(RELATIVE_PATH installed_data_dir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/quadgrasp/bench)
+target_compile_definitions(quadgrasp_bench_parts PRIVATE QUADGRASP_BENCH_INSTALLED_DATA_DIR="${installed_data_dir}")
 
 if(QUADGRASP_BUILD_TESTS)
   add_subdirectory(tests)

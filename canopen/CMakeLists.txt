@@ -20,7 +20,7 @@ add_library(quadgrasp_canopen STATIC
   src/gripper_master.cpp
   src/gripper_master_actions.cpp
 )
-target_include_directories(quadgrasp_canopen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(quadgrasp_canopen PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(quadgrasp_canopen PUBLIC quadgrasp_hal)
 target_compile_options(quadgrasp_canopen PRIVATE -fno-exceptions ${no_rtti} -Werror)
 
@@ -28,6 +28,9 @@ add_library(quadgrasp_gripper_sim STATIC
   sim/src/cia402_gripper_sim.cpp
   sim/src/sim_object_dictionary.cpp
 )
-target_include_directories(quadgrasp_gripper_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
+target_include_directories(quadgrasp_gripper_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/include>)
 target_link_libraries(quadgrasp_gripper_sim PUBLIC quadgrasp_canopen)
 target_compile_options(quadgrasp_gripper_sim PRIVATE -fno-exceptions ${no_rtti} -Werror)
+
+quadgrasp_install_library(quadgrasp_canopen canopen HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)
+quadgrasp_install_library(quadgrasp_gripper_sim gripper_sim HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)

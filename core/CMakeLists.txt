@@ -26,7 +26,8 @@ set(QUADGRASP_CORE_SOURCES ${QUADGRASP_CORE_SOURCES} CACHE INTERNAL "core source
 # The definitions are PUBLIC: every user of that library sees the same capacities.
 function(quadgrasp_add_core target)
   add_library(${target} STATIC ${QUADGRASP_CORE_SOURCES})
-  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/core/include)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/core/include>
+                                              $<BUILD_INTERFACE:${QUADGRASP_GENERATED_INCLUDE_DIR}>)
   target_compile_options(${target} PRIVATE -fno-exceptions -fno-rtti -Werror)
   target_compile_definitions(${target} PUBLIC ${ARGN})
 endfunction()
@@ -39,3 +40,5 @@ elseif(QUADGRASP_MAX_FRAME STREQUAL "")
 else()
   message(FATAL_ERROR "QUADGRASP_MAX_FRAME must look like 640x480, not '${QUADGRASP_MAX_FRAME}'")
 endif()
+
+quadgrasp_install_library(quadgrasp_core core HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)

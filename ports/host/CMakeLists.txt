@@ -9,6 +9,8 @@ add_library(quadgrasp_host STATIC
   src/file_camera.cpp
   src/simulated_gripper.cpp
 )
-target_include_directories(quadgrasp_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(quadgrasp_host PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(quadgrasp_host PUBLIC quadgrasp_hal quadgrasp_core)
 target_compile_options(quadgrasp_host PRIVATE -Werror)
+
+quadgrasp_install_library(quadgrasp_host host HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)

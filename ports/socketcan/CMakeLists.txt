@@ -15,7 +15,7 @@ add_library(quadgrasp_socketcan STATIC
   src/monotonic_clock.cpp
   src/can_gripper_session.cpp
 )
-target_include_directories(quadgrasp_socketcan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(quadgrasp_socketcan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(quadgrasp_socketcan PUBLIC quadgrasp_canopen)
 target_compile_options(quadgrasp_socketcan PRIVATE -fno-exceptions ${no_rtti} -Werror)
 
@@ -36,4 +36,6 @@ if(QUADGRASP_STATIC_CAN_TOOLS)
     target_link_options(${program}-static PRIVATE -static)
   endforeach()
 endif()
-install(TARGETS quadgrasp-gripper-sim quadgrasp-can-gripper RUNTIME DESTINATION bin)
+
+quadgrasp_install_library(quadgrasp_socketcan socketcan HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)
+quadgrasp_install_programs(quadgrasp-gripper-sim quadgrasp-can-gripper)
