@@ -54,3 +54,6 @@ if(QUADGRASP_BUILD_PORTS)
           FILES_MATCHING PATTERN "*.pgm" PATTERN "*.conf" PATTERN "README.md"
           PATTERN "consumer" EXCLUDE)
 endif()
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  include(cmake/QuadgraspDebianPackages.cmake)
+endif()
