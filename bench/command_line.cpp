@@ -5,12 +5,34 @@
 #include <cstdlib>
 #include <cstring>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #ifndef QUADGRASP_BENCH_DATA_DIR
 #define QUADGRASP_BENCH_DATA_DIR "bench/data"
+#endif
+#ifndef QUADGRASP_BENCH_INSTALLED_DATA_DIR
+#define QUADGRASP_BENCH_INSTALLED_DATA_DIR "../share/quadgrasp/bench"
 #endif
 
 namespace quadgrasp::bench {
 namespace {
+
+// An installed program (the Debian package) has no source tree: its silhouettes are installed
+// relative to it, <prefix>/bin/../share/quadgrasp/bench. In a build tree there is no such
+// folder beside the program and the source tree's copy is used.
+std::string default_data_dir() {
+  char program[4096];
+  const ssize_t length = readlink("/proc/self/exe", program, sizeof program - 1);
+  if (length > 0) {
+    std::string installed(program, static_cast<std::size_t>(length));
+    installed.erase(installed.rfind('/') + 1);
+    installed += QUADGRASP_BENCH_INSTALLED_DATA_DIR;
+    struct stat info;
+    if (stat(installed.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) return installed;
+  }
+  return QUADGRASP_BENCH_DATA_DIR;
+}
 
 bool parse_int(const std::string& text, int low, int high, int& value) {
   errno = 0;
@@ -94,7 +116,7 @@ bool apply_option(const std::string& name, const std::string& value, BenchOption
 }  // namespace
 
 bool parse_command_line(int argc, const char* const* argv, BenchOptions& o, std::string& error) {
-  o.data_dir = QUADGRASP_BENCH_DATA_DIR;
+  o.data_dir = default_data_dir();
   int i = 1;
   if (i < argc && argv[i][0] != '-') {
     if (!parse_command(argv[i], o.command)) {
@@ -159,7 +181,7 @@ options:
   --exhaustive-runs N  runs of the exhaustive planner per input (default 20)
   --csv FILE           also write every table's rows to FILE
   --svg FILE           levels: write the time-per-level plot (paper's Fig. 12) to FILE
-  --data DIR           the bundled silhouettes (default: the source tree's bench/data)
+  --data DIR           the bundled silhouettes (default: the installed copy, else the source's bench/data)
   --realtime           run as SCHED_FIFO 1 with memory locked (needs root or
                        CAP_SYS_NICE), so other processes do not preempt a plan
   --frame WxH          plan: centre each image in a WxH frame of its background
