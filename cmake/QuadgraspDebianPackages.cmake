@@ -38,7 +38,8 @@ set(CPACK_DEBIAN_PROGRAMS_PACKAGE_SECTION science)
 # GCC 12's libstdc++ and Debian 12's C library: the programs need GLIBC_2.35 and
 # GLIBCXX_3.4.30 at most (checked by the package stage).
 set(CPACK_DEBIAN_PROGRAMS_PACKAGE_DEPENDS "libc6 (>= 2.35), libstdc++6 (>= 12), libgcc-s1 (>= 3.0)")
-string(CONCAT CPACK_COMPONENT_PROGRAMS_DESCRIPTION
+# The first line is the synopsis, the rest the long description.
+string(CONCAT CPACK_DEBIAN_PROGRAMS_DESCRIPTION
     "real-time, fixed-memory grasp planner for parallel-jaw grippers\n"
     "quadgrasp plans a parallel-jaw grasp on one camera image of a planar part (the quadtree\n"
     "planner of Stanley, Wu and Gruver) and commands a CANopen CiA 402 gripper over SocketCAN.\n"
@@ -48,8 +49,8 @@ set(CPACK_DEBIAN_DEV_PACKAGE_NAME quadgrasp-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libstdc++-12-dev")
 set(CPACK_DEBIAN_DEV_PACKAGE_RECOMMENDS "cmake (>= 3.20), g++ (>= 4:12)")
-string(CONCAT CPACK_COMPONENT_DEV_DESCRIPTION
-    "quadgrasp grasp planner: headers, static libraries and CMake package\n"
+string(CONCAT CPACK_DEBIAN_DEV_DESCRIPTION
+    "grasp planner library: headers, static libraries and CMake package\n"
     "For programs that plan grasps with quadgrasp: find_package(quadgrasp) gives the targets\n"
     "quadgrasp::core, ::hal, ::host, ::canopen, ::gripper_sim and ::socketcan.")
 

@@ -142,8 +142,10 @@ if CXXFLAGS="-DQUADGRASP_MAX_WIDTH=640" cmake -S tests/package/consumer -B "$out
      -Dquadgrasp_DIR="$PWD/$out/prefix-320x240/lib/cmake/quadgrasp" >"$out/consumer-mismatch.log" 2>&1; then
   fail "a consumer compiling for 640 px wide frames was given a 320x240 core"
 fi
-grep -q "sets QUADGRASP_MAX_WIDTH=640, but the installed quadgrasp core was built with 320" \
-  "$out/consumer-mismatch.log" || { cat "$out/consumer-mismatch.log" >&2; fail "the refusal does not say why"; }
+# CMake wraps the message: compare it as one line.
+tr -s ' \n' ' ' < "$out/consumer-mismatch.log" |
+  grep -q "sets QUADGRASP_MAX_WIDTH=640, but the installed quadgrasp core was built with 320" ||
+  { cat "$out/consumer-mismatch.log" >&2; fail "the refusal does not say why"; }
 echo "ok: find_package refuses a consumer whose CXXFLAGS set other capacities than the core's"
 
 echo "--- Debian packages"
