@@ -23,7 +23,6 @@ set(CPACK_PACKAGE_NAME quadgrasp)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "quadgrasp")
 set(CPACK_PACKAGE_CONTACT "quadgrasp maintainers <quadgrasp@example.org>")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "real-time, fixed-memory grasp planner for parallel-jaw grippers")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_PACKAGE_DIRECTORY ${PROJECT_BINARY_DIR}/packages)
 set(CPACK_DEB_COMPONENT_INSTALL ON)
@@ -38,7 +37,8 @@ set(CPACK_DEBIAN_PROGRAMS_PACKAGE_SECTION science)
 # GCC 12's libstdc++ and Debian 12's C library: the programs need GLIBC_2.35 and
 # GLIBCXX_3.4.30 at most (checked by the package stage).
 set(CPACK_DEBIAN_PROGRAMS_PACKAGE_DEPENDS "libc6 (>= 2.35), libstdc++6 (>= 12), libgcc-s1 (>= 3.0)")
-# The first line is the synopsis, the rest the long description.
+# The first line is the synopsis, the rest the long description (no CPACK_PACKAGE_DESCRIPTION_SUMMARY:
+# CPack would put it before each as a second synopsis).
 string(CONCAT CPACK_DEBIAN_PROGRAMS_DESCRIPTION
     "real-time, fixed-memory grasp planner for parallel-jaw grippers\n"
     "quadgrasp plans a parallel-jaw grasp on one camera image of a planar part (the quadtree\n"

@@ -180,6 +180,8 @@ check_debs() {
   expect_same "$deb architecture" "$arch" "$(dpkg-deb -f "$deb" Architecture)"
   expect_same "$deb version" "$version" "$(dpkg-deb -f "$deb" Version)"
   expect_same "$dev architecture" "$arch" "$(dpkg-deb -f "$dev" Architecture)"
+  expect_same "$dev synopsis" "grasp planner library: headers, static libraries and CMake package" \
+    "$(dpkg-deb -f "$dev" Description | head -1)"
   rm -rf "$root"
   dpkg-deb -x "$deb" "$root"
   dpkg-deb -x "$dev" "$root"
