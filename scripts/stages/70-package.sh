@@ -111,6 +111,20 @@ consume() {
 
 echo "--- install and consume: host"
 consume host "$HOST_BUILD_DIR"
+echo "--- the package's version file: the same major version, and while 0.x the same minor (docs/library.md)"
+mkdir -p "$out/version-probe"
+printf '%s\n' 'cmake_minimum_required(VERSION 3.20)' 'project(version-probe NONE)' \
+  'find_package(quadgrasp ${ASK} REQUIRED)' > "$out/version-probe/CMakeLists.txt"
+IFS=. read -r major minor _ <<< "$version"
+asks=("$version:yes" "$major.$minor:yes" "$major.$((minor + 1)):no" "$((major + 1)).0:no")
+if [ "$major" -eq 0 ] && [ "$minor" -gt 0 ]; then asks+=("0.$((minor - 1)):no"); fi
+for pair in "${asks[@]}"; do
+  ask=${pair%:*} accepted=yes
+  cmake -S "$out/version-probe" -B "$out/version-probe/build-$ask" -DASK="$ask" \
+    -Dquadgrasp_DIR="$PWD/$out/prefix-host/lib/cmake/quadgrasp" >/dev/null 2>&1 || accepted=no
+  expect_same "find_package(quadgrasp $ask) accepts the installed $version" "${pair#*:}" "$accepted"
+done
+
 echo "--- an installed bench reads the silhouettes installed beside it, wherever the prefix is"
 moved=$PWD/$out/prefix-moved
 cp -a "$out/prefix-host" "$moved"
