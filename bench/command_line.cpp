@@ -162,6 +162,7 @@ bool parse_command_line(int argc, const char* const* argv, BenchOptions& o, std:
 
 const char* usage_text() {
   return R"(usage: quadgrasp-bench [COMMAND] [OPTIONS]
+       quadgrasp-bench --help | --version
 
 Worst-case timing and memory benches of the quadgrasp planner.
 

@@ -15,6 +15,7 @@ const char kUsage[] =
     "usage: quadgrasp-can-gripper --iface IFACE [--node N] [--counts-per-mm C] [--max-width MM]\n"
     "                             [--homing-method M] [--sdo-timeout-ms T] [--heartbeat-timeout-ms T]\n"
     "                             [--drive-consumer-timeout-ms T] COMMAND\n"
+    "       quadgrasp-can-gripper --help | --version\n"
     "  status                                   bring up and print the jaw width\n"
     "  move WIDTH_MM [--speed MM_S]             open or close to a width\n"
     "  grasp WIDTH_MM [--speed MM_S] [--force F] [--eps-inner MM] [--eps-outer MM] [--timeout-ms T]\n"

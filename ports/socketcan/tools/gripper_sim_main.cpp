@@ -19,6 +19,7 @@ void on_signal(int) { g_stop = 1; }
 const char kUsage[] =
     "usage: quadgrasp-gripper-sim --iface IFACE [--node N] [--part-width MM|none] [--start-width MM]\n"
     "                             [--counts-per-mm C] [--boot-fault] [--needs-homing] [--duration-s S]\n"
+    "       quadgrasp-gripper-sim --help | --version\n"
     "  A CiA 402 gripper (0..70 mm stroke) on CAN interface IFACE as node N (default 12).\n"
     "  --part-width MM   a part of this width between the jaws stalls them (default: none)\n"
     "  --needs-homing    the encoder reads 0 until homed (mode 6, any method but 0) at the open end\n"
