@@ -55,6 +55,10 @@ void GripperMaster::on_error_frame(const hal::CanFrame& frame) {
     ++counters_.bus_errors;
     last_bus_event_ = "bus_error";
   }
+  if (bits & hal::can_error::ReceiveOverflow) {
+    ++counters_.receive_overflows;
+    last_bus_event_ = "receive_overflow";
+  }
   if (bits & hal::can_error::Other) {
     ++counters_.other_errors;
     last_bus_event_ = "other";

@@ -112,6 +112,10 @@ TEST_CASE("a close that outlasts its timeout fails where it is", "[gripper]") {
   CHECK(gripper.state().fault == hal::GripperFault::MotionTimeout);
   CHECK(gripper.state().width_mm == Approx(60).margin(0.1));
   CHECK(gripper.log().back().find("timed out after 1000 ms") != std::string::npos);
+  // The jaws are not where they were told to be: like every fault, it wants reference() again.
+  CHECK_FALSE(gripper.state().referenced);
+  CHECK_FALSE(gripper.move(50, 20));
+  CHECK(gripper.state().fault == hal::GripperFault::NotReferenced);
 }
 
 TEST_CASE("stop holds the jaws and fails a close in progress", "[gripper]") {

@@ -119,6 +119,8 @@ TEST_CASE("Linux error frames decode to portable error bits", "[transport]") {
   f.data[1] = CAN_ERR_CRTL_RX_PASSIVE;
   CHECK(socketcan::decode_error_frame(f) == hal::can_error::ErrorPassive);
   f.data[1] = CAN_ERR_CRTL_RX_OVERFLOW;
+  CHECK(socketcan::decode_error_frame(f) == hal::can_error::ReceiveOverflow);
+  f.data[1] = CAN_ERR_CRTL_TX_OVERFLOW;
   CHECK(socketcan::decode_error_frame(f) == hal::can_error::Other);
   f.can_id = CAN_ERR_FLAG | CAN_ERR_ACK | CAN_ERR_PROT;
   CHECK(socketcan::decode_error_frame(f) == (hal::can_error::NoAck | hal::can_error::BusError));

@@ -125,6 +125,11 @@ TEST_CASE("controller events reach the master by name", "[supervision]") {
   error.data[1] = CAN_ERR_CRTL_RX_OVERFLOW;
   bench.inject(error);
   bench.run_for(2);
+  CHECK(std::string(bench.master->last_bus_event()) == "receive_overflow");
+  CHECK(bench.master->counters().receive_overflows == 1);
+  error.data[1] = CAN_ERR_CRTL_TX_OVERFLOW;
+  bench.inject(error);
+  bench.run_for(2);
   CHECK(std::string(bench.master->last_bus_event()) == "other");
   CHECK(bench.master->counters().other_errors == 1);
   error = {};

@@ -151,6 +151,7 @@ hal::GripperState SimulatedGripper::step(std::uint64_t now_us) {
       state_.moving = false;
       state_.grasp = hal::GraspOutcome::Failed;
       state_.fault = hal::GripperFault::MotionTimeout;
+      state_.referenced = false;
       note(format("grasp failed: timed out after %.0f ms at %.2f mm", request_.timeout_ms,
                   state_.width_mm));
     }

@@ -34,8 +34,10 @@ std::uint32_t decode_error_frame(const struct can_frame& frame) {
   if (error_class & CAN_ERR_RESTARTED) bits |= hal::can_error::Restarted;
   if (error_class & CAN_ERR_CRTL) {
     // data[1] is only meaningful when the frame carries it.
-    const bool passive = frame.can_dlc > 1 && (frame.data[1] & (CAN_ERR_CRTL_RX_PASSIVE | CAN_ERR_CRTL_TX_PASSIVE));
-    bits |= passive ? hal::can_error::ErrorPassive : hal::can_error::Other;
+    const std::uint8_t detail = frame.can_dlc > 1 ? frame.data[1] : 0;
+    if (detail & (CAN_ERR_CRTL_RX_PASSIVE | CAN_ERR_CRTL_TX_PASSIVE)) bits |= hal::can_error::ErrorPassive;
+    if (detail & CAN_ERR_CRTL_RX_OVERFLOW) bits |= hal::can_error::ReceiveOverflow;
+    if ((bits & (hal::can_error::ErrorPassive | hal::can_error::ReceiveOverflow)) == 0) bits |= hal::can_error::Other;
   }
   if (error_class & (CAN_ERR_TX_TIMEOUT | CAN_ERR_LOSTARB | CAN_ERR_TRX)) bits |= hal::can_error::Other;
   return bits;

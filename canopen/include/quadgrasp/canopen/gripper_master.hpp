@@ -54,7 +54,8 @@ struct BusCounters {
   std::uint32_t idle_polls = 0;    // statusword reads while idle (the drive refused the TPDO)
   std::uint32_t bus_errors = 0;    // error frames: protocol or bit errors seen on the wire
   std::uint32_t restarts = 0;      // the controller came back after bus-off
-  std::uint32_t other_errors = 0;  // any other controller problem (receive overflow, ...)
+  std::uint32_t receive_overflows = 0;  // the controller dropped frames we may have needed
+  std::uint32_t other_errors = 0;  // any other controller problem
 };
 
 // The drive's own account of a fault, read after the safe-state command.

@@ -14,6 +14,7 @@ constexpr std::uint32_t NoAck = 1u << 2;         // a sent frame was acknowledge
 constexpr std::uint32_t BusError = 1u << 3;      // protocol violation seen on the wire
 constexpr std::uint32_t Restarted = 1u << 4;     // the controller came back after bus-off
 constexpr std::uint32_t Other = 1u << 5;         // any other controller problem
+constexpr std::uint32_t ReceiveOverflow = 1u << 6;  // the controller dropped received frames
 }  // namespace can_error
 
 struct CanFrame {

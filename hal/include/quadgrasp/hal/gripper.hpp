@@ -3,10 +3,12 @@
 // it with the time the caller passes in, and state() tells where it is. Nothing blocks, nothing
 // allocates, nothing throws: a caller that wants to wait loops on step() with its own clock.
 //
-// Faults: CommTimeout, CommLost, DeviceFault, BusOff and Protocol stop the action and clear
-// `referenced`; motion commands are then refused until reference() succeeds again (reference()
-// is also the recovery). NotReferenced, InvalidArgument, Busy and MotionTimeout only report on
-// the last command; the next accepted command clears them.
+// Faults: CommTimeout, CommLost, DeviceFault, BusOff, Protocol and MotionTimeout stop the
+// action (a real actuator is first commanded to a safe state) and clear `referenced`; motion
+// commands are then refused until reference() succeeds again (reference() is also the
+// recovery). A jaw that did not arrive in time is not known to be where it was told, so a
+// motion timeout is a fault like the others. NotReferenced, InvalidArgument and Busy only report
+// on the last command; the next accepted command clears them.
 #include <cstdint>
 
 namespace quadgrasp::hal {
