@@ -18,22 +18,27 @@ QuadgraspFootprint make_footprint() {
   QuadgraspFootprint f{};
   f.max_width = quadgrasp::kMaxWidth;
   f.max_height = quadgrasp::kMaxHeight;
+  f.run_capacity = quadgrasp::kMaxRuns;
+  f.boundary_capacity = quadgrasp::kMaxBoundaryPixels;
   f.node_capacity = quadgrasp::kMaxNodes;
   f.candidate_capacity = quadgrasp::kMaxCandidatesPerLevel;
   f.workspace_bytes = sizeof(Workspace);
   f.plan_result_bytes = sizeof(quadgrasp::PlanResult);
-  const auto add = [&f](const char* name, size_t bytes) {
+  const auto add = [&f](const char* name, size_t bytes, int shared) {
     f.member_names[f.member_count] = name;
+    f.member_shared[f.member_count] = shared;
     f.member_bytes[f.member_count++] = bytes;
   };
-  add("part mask", sizeof(Workspace::part_mask_pixels));
-  add("boundary image", sizeof(Workspace::boundary_image_pixels));
-  add("background runs", sizeof(quadgrasp::SegmentationBuffers::background));
-  add("part runs", sizeof(quadgrasp::SegmentationBuffers::filled));
-  add("component areas", sizeof(quadgrasp::SegmentationBuffers::component_area));
-  add("boundary list", sizeof(Workspace::boundary));
-  add("node pool", sizeof(Workspace::windows));
-  add("candidates", sizeof(Workspace::candidates));
+  add("part mask", sizeof(Workspace::part_mask_pixels), 0);
+  add("boundary image", sizeof(Workspace::boundary_image_pixels), 0);
+  // The run tables live in the boundary image's memory (workspace.hpp).
+  add("background runs", sizeof(quadgrasp::SegmentationBuffers::background), 1);
+  add("part runs", sizeof(quadgrasp::SegmentationBuffers::filled), 1);
+  add("component areas", sizeof(quadgrasp::SegmentationBuffers::component_area), 1);
+  add("part bits", sizeof(Workspace::part_bits), 0);
+  add("boundary list", sizeof(Workspace::boundary), 0);
+  add("node pool", sizeof(Workspace::windows), 0);
+  add("candidates", sizeof(Workspace::candidates), 0);
   return f;
 }
 

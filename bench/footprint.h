@@ -9,17 +9,21 @@
 extern "C" {
 #endif
 
-#define QUADGRASP_FOOTPRINT_MEMBERS 8
+#define QUADGRASP_FOOTPRINT_MEMBERS 10
 
 struct QuadgraspFootprint {
   int max_width;
   int max_height;
+  size_t run_capacity;
+  size_t boundary_capacity;
   size_t node_capacity;
   size_t candidate_capacity;
   size_t workspace_bytes;    // sizeof(Workspace)
   size_t plan_result_bytes;  // sizeof(PlanResult)
   const char* member_names[QUADGRASP_FOOTPRINT_MEMBERS];
   size_t member_bytes[QUADGRASP_FOOTPRINT_MEMBERS];
+  // Non-zero for a buffer that shares its memory with another (a union in the Workspace).
+  int member_shared[QUADGRASP_FOOTPRINT_MEMBERS];
   int member_count;
 };
 

@@ -25,12 +25,14 @@ void print_footprints(BenchContext& context) {
                                             quadgrasp_footprint_1024x1024()};
   context.out << "\n== Static footprint by frame capacity (KiB; nodes "
               << footprints[0]->node_capacity << ", candidates/level "
-              << footprints[0]->candidate_capacity << ")\n";
+              << footprints[0]->candidate_capacity
+              << "; * shares the boundary image's memory)\n";
   std::vector<std::string> header = {"buffer"};
   for (const auto* f : footprints) header.push_back(capacity_name(*f));
   TextTable table(header);
   for (int m = 0; m < footprints[0]->member_count; ++m) {
-    std::vector<std::string> row = {footprints[0]->member_names[m]};
+    std::vector<std::string> row = {std::string(footprints[0]->member_names[m]) +
+                                    (footprints[0]->member_shared[m] ? " *" : "")};
     for (const auto* f : footprints) {
       row.push_back(kib(f->member_bytes[m]));
       context.csv.add({"memory",
@@ -63,8 +65,15 @@ void print_footprints(BenchContext& context) {
                      double(f->workspace_bytes),
                      "bytes"});
   }
+  std::vector<std::string> runs = {"run capacity"}, boundary = {"boundary capacity"};
+  for (const auto* f : footprints) {
+    runs.push_back(std::to_string(f->run_capacity));
+    boundary.push_back(std::to_string(f->boundary_capacity));
+  }
   table.add_row(total);
   table.add_row(result);
+  table.add_row(runs);
+  table.add_row(boundary);
   table.print(context.out);
   const QuadgraspFootprint& linked = *quadgrasp_footprint_linked();
   context.out << "This program's core: " << capacity_name(linked) << ", Workspace "

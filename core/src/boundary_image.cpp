@@ -58,21 +58,35 @@ std::uint64_t boundary_bits(const PartBits& bits, int y, int w) {
   return here & ~(left & right & up & down);
 }
 
+// Boundary pixels of the part, counted on the packed bits before any normal is computed, so
+// that a boundary too long for the list costs one pass over the bits.
+std::size_t count_boundary(const PartBits& bits, const PartSummary& part, int first_word,
+                           int last_word) {
+  std::size_t count = 0;
+  for (int y = part.min_y; y <= part.max_y; ++y)
+    for (int w = first_word; w <= last_word; ++w)
+      count += static_cast<std::size_t>(__builtin_popcountll(boundary_bits(bits, y, w)));
+  return count;
+}
+
 }  // namespace
 
-void encode_boundary(const ImageView& mask, const PartSummary& part, PartBits& bits,
+bool encode_boundary(const ImageView& mask, const PartSummary& part, PartBits& bits,
                      const MutableImageView& out, BoundaryList& boundary) {
   boundary.count = 0;
   const bool has_part = part.max_x >= part.min_x;
   if (has_part) pack_part_bits(mask, part, bits);
   const int first_word = (part.min_x + PartBits::kPadBits) >> 6;
   const int last_word = (part.max_x + PartBits::kPadBits) >> 6;
+  const bool fits =
+      !has_part || count_boundary(bits, part, first_word, last_word) <= kMaxBoundaryPixels;
   for (int y = 0; y < mask.height; ++y) {
     std::uint8_t* row = out.row(y);
     std::memset(row, 0, static_cast<std::size_t>(mask.width));
     if (!has_part || y < part.min_y || y > part.max_y) continue;
     const std::uint8_t* here = mask.row(y);
     for (int x = part.min_x; x <= part.max_x; ++x) row[x] = here[x] == kMaskPart ? 255 : 0;
+    if (!fits) continue;  // the part alone, without its outline codes
     for (int w = first_word; w <= last_word; ++w) {
       std::uint64_t pending = boundary_bits(bits, y, w);
       while (pending) {
@@ -88,6 +102,7 @@ void encode_boundary(const ImageView& mask, const PartSummary& part, PartBits& b
       }
     }
   }
+  return fits;
 }
 
 }  // namespace quadgrasp

@@ -29,8 +29,10 @@ Status prepare_part(const ImageView& image, const PlannerConfig& config, Workspa
   result.status = segment(image, config.segmentation, workspace.segmentation,
                           workspace.part_mask_for_writing(), result.part);
   if (observer) observer->phase_done(PlanPhase::Segmentation, 0);
-  encode_boundary(workspace.part_mask(), result.part, workspace.part_bits,
-                  workspace.boundary_image_for_writing(), workspace.boundary);
+  const bool boundary_fits =
+      encode_boundary(workspace.part_mask(), result.part, workspace.part_bits,
+                      workspace.boundary_image_for_writing(), workspace.boundary);
+  if (!boundary_fits && result.status == Status::Ok) result.status = Status::BoundaryFull;
   result.part.boundary_px = workspace.boundary.count;
   if (observer) observer->phase_done(PlanPhase::BoundaryImage, 0);
   return result.status;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "quadgrasp/search_limits.hpp"
+
 namespace quadgrasp {
 namespace {
 
@@ -15,25 +17,47 @@ bool push_window(NodePool& pool, int x0, int y0, int x1, int y1, std::uint32_t b
   return true;
 }
 
-// A boundary pixel on a midline: its coordinate along the midline and its list index.
-struct MidlineHit {
-  std::uint16_t along;
-  std::uint32_t index;
-  bool operator<(const MidlineHit& other) const { return along < other.along; }
+// Positions along one midline, one bit each: the stack of a plan holds two of these (256 bytes
+// at 1024x1024) instead of a list of hits per row and column of the frame capacity.
+struct MidlineMarks {
+  static constexpr int kWords = ((kMaxWidth > kMaxHeight ? kMaxWidth : kMaxHeight) + 63) / 64;
+  std::uint64_t words[kWords];
+
+  void clear(int begin, int end) {
+    for (int w = begin >> 6; w <= (end - 1) >> 6; ++w) words[w] = 0;
+  }
+  void set(int i) { words[i >> 6] |= std::uint64_t(1) << (i & 63); }
+  // The first position >= from in [from, end) whose mark is `marked`, or end.
+  int next(int from, int end, bool marked) const {
+    while (from < end) {
+      const std::uint64_t word = marked ? words[from >> 6] : ~words[from >> 6];
+      const std::uint64_t ahead = word >> (from & 63);
+      if (ahead) {
+        const int found = from + __builtin_ctzll(ahead);
+        return found < end ? found : end;
+      }
+      from = (from | 63) + 1;
+    }
+    return end;
+  }
 };
 
-// Sorts the hits of one midline and writes the middle pixel of each run of adjacent hits.
-int hits_to_contacts(MidlineHit* hits, int count, std::uint32_t* out, int capacity,
-                     int written) {
-  std::sort(hits, hits + count);
-  int run_start = 0;
-  for (int i = 1; i <= count && written < capacity; ++i) {
-    if (i < count && hits[i].along <= hits[i - 1].along + 1) continue;
-    const std::uint32_t middle = hits[(run_start + i - 1) / 2].index;
+// Boundary pixel (x, y) as one number, for matching contacts to list indices.
+std::uint32_t pixel_key(int x, int y) { return std::uint32_t(x) << 16 | std::uint32_t(y); }
+
+// Appends the key of the middle pixel of each run of adjacent marks in [begin, end), in order,
+// to keys[written..capacity); `key_at` turns a position along the midline into a pixel key.
+template <typename KeyAt>
+int run_middles(const MidlineMarks& marks, int begin, int end, KeyAt key_at, std::uint32_t* keys,
+                int capacity, int written) {
+  int start = marks.next(begin, end, true);
+  while (start < end && written < capacity) {
+    const int stop = marks.next(start, end, false);
+    const std::uint32_t key = key_at(start + (stop - 1 - start) / 2);
     bool listed = false;  // the pixel where both midlines cross is one contact
-    for (int k = 0; k < written; ++k) listed |= out[k] == middle;
-    if (!listed) out[written++] = middle;
-    run_start = i;
+    for (int k = 0; k < written; ++k) listed |= keys[k] == key;
+    if (!listed) keys[written++] = key;
+    start = marks.next(stop, end, true);
   }
   return written;
 }
@@ -79,16 +103,29 @@ int midline_contacts(const BoundaryList& boundary, const QuadWindow& window,
                      std::uint32_t* out, int capacity) {
   const int x_mid = window.x0 + (window.x1 - window.x0) / 2;
   const int y_mid = window.y0 + (window.y1 - window.y0) / 2;
-  MidlineHit on_vertical[kMaxHeight];
-  MidlineHit on_horizontal[kMaxWidth];
-  int vertical_count = 0, horizontal_count = 0;
+  MidlineMarks on_vertical, on_horizontal;
+  on_vertical.clear(window.y0, window.y1);
+  on_horizontal.clear(window.x0, window.x1);
   for (std::uint32_t k = window.begin; k < window.end; ++k) {
     const BoundaryPixel& p = boundary.pixels[k];
-    if (p.x == x_mid) on_vertical[vertical_count++] = {p.y, k};
-    if (p.y == y_mid) on_horizontal[horizontal_count++] = {p.x, k};
+    if (p.x == x_mid) on_vertical.set(p.y);
+    if (p.y == y_mid) on_horizontal.set(p.x);
   }
-  const int written = hits_to_contacts(on_vertical, vertical_count, out, capacity, 0);
-  return hits_to_contacts(on_horizontal, horizontal_count, out, capacity, written);
+  std::uint32_t keys[kContactsPerWindow];
+  if (capacity > kContactsPerWindow) capacity = kContactsPerWindow;
+  int written = run_middles(on_vertical, window.y0, window.y1,
+                            [x_mid](int y) { return pixel_key(x_mid, y); }, keys, capacity, 0);
+  written = run_middles(on_horizontal, window.x0, window.x1,
+                        [y_mid](int x) { return pixel_key(x, y_mid); }, keys, capacity, written);
+  // Each key names one pixel of the window: find its index in the list.
+  for (std::uint32_t k = window.begin; k < window.end; ++k) {
+    const BoundaryPixel& p = boundary.pixels[k];
+    if (p.x != x_mid && p.y != y_mid) continue;
+    const std::uint32_t key = pixel_key(p.x, p.y);
+    for (int i = 0; i < written; ++i)
+      if (keys[i] == key) out[i] = k;
+  }
+  return written;
 }
 
 }  // namespace quadgrasp

@@ -24,12 +24,15 @@ void unite(Run* runs, std::uint32_t a, std::uint32_t b) {
   else if (b < a) runs[a].link = b;
 }
 
-void push_run(RunTable& table, int x0, int x1) {
+// False, and nothing written, when the table is full.
+bool push_run(RunTable& table, int x0, int x1) {
+  if (table.count == kMaxRuns) return false;
   Run& run = table.runs[table.count];
   run.x0 = static_cast<std::uint16_t>(x0);
   run.x1 = static_cast<std::uint16_t>(x1);
   run.link = table.count;
   ++table.count;
+  return true;
 }
 
 // Joins the runs of two consecutive rows that touch. `reach` is 0 for 4-connectivity (runs must
@@ -148,16 +151,18 @@ Classifier choose_classifier(const ImageView& image, const SegmentationConfig& c
 }
 
 // Background runs of every row, 4-connected, with those reachable from the frame border joined
-// to the virtual run 0.
-void label_background(const ImageView& image, Classifier c, RunTable& bg) {
+// to the virtual run 0. False when the runs do not fit the table.
+bool label_background(const ImageView& image, Classifier c, RunTable& bg) {
   bg.count = 0;
   push_run(bg, 0, 0);  // the virtual "outside" run
   const int w = image.width, h = image.height;
   std::uint8_t classes[kMaxWidth + 64];
+  bool fits = true;
   for (int y = 0; y < h; ++y) {
     bg.row_begin[y] = bg.count;
     classify_row(image.row(y), w, c, classes);
-    background_runs(classes, w, [&bg](int x0, int x1) { push_run(bg, x0, x1); });
+    background_runs(classes, w, [&](int x0, int x1) { fits &= push_run(bg, x0, x1); });
+    if (!fits) return false;
     bg.row_begin[y + 1] = bg.count;
     for (std::uint32_t r = bg.row_begin[y]; r < bg.row_begin[y + 1]; ++r) {
       const Run& run = bg.runs[r];
@@ -165,24 +170,40 @@ void label_background(const ImageView& image, Classifier c, RunTable& bg) {
     }
     if (y > 0) join_rows(bg, y, 0);
   }
+  return true;
 }
 
-// Filled part runs: the complement of the outside background, so holes become part.
-void label_filled(const ImageView& image, RunTable& bg, RunTable& filled) {
+// Filled part runs: the complement of the outside background, so holes become part. False
+// when they do not fit the table.
+bool label_filled(const ImageView& image, RunTable& bg, RunTable& filled) {
   filled.count = 0;
   const int w = image.width;
   for (int y = 0; y < image.height; ++y) {
     filled.row_begin[y] = filled.count;
     int x = 0;
+    bool fits = true;
     for (std::uint32_t r = bg.row_begin[y]; r < bg.row_begin[y + 1]; ++r) {
       if (find_root(bg.runs, r) != 0) continue;  // a hole: stays part
-      if (bg.runs[r].x0 > x) push_run(filled, x, bg.runs[r].x0);
+      if (bg.runs[r].x0 > x) fits &= push_run(filled, x, bg.runs[r].x0);
       x = bg.runs[r].x1;
     }
-    if (x < w) push_run(filled, x, w);
+    if (x < w) fits &= push_run(filled, x, w);
+    if (!fits) return false;
     filled.row_begin[y + 1] = filled.count;
     if (y > 0) join_rows(filled, y, 1);
   }
+  return true;
+}
+
+Status without_part(Status status, PartSummary& part) {
+  part.min_x = part.min_y = 0;
+  part.max_x = part.max_y = -1;
+  return status;
+}
+
+void clear_mask(const ImageView& image, const MutableImageView& mask) {
+  for (int y = 0; y < image.height; ++y)
+    std::memset(mask.row(y), kMaskBackground, static_cast<std::size_t>(image.width));
 }
 
 constexpr std::uint32_t kTouchesBorder = 0x80000000u;
@@ -294,18 +315,17 @@ Status segment(const ImageView& image, const SegmentationConfig& config,
   part.min_x = image.width;
   part.min_y = image.height;
   const Classifier classifier = choose_classifier(image, config, part);
-  label_background(image, classifier, buffers.background);
-  label_filled(image, buffers.background, buffers.filled);
+  if (!label_background(image, classifier, buffers.background) ||
+      !label_filled(image, buffers.background, buffers.filled)) {
+    clear_mask(image, part_mask);
+    return without_part(Status::RunsFull, part);
+  }
   measure_components(image, buffers.filled, buffers.component_area);
   const Choice choice = choose_part(buffers.filled, buffers.component_area,
                                     config.min_part_area_px, part.parts_in_view);
   rasterise(image, buffers.filled, buffers.component_area, config.min_part_area_px,
             choice.found ? choice.root : 0xffffffffu, part_mask, part);
-  if (!choice.found) {
-    part.min_x = part.min_y = 0;
-    part.max_x = part.max_y = -1;
-    return Status::NoPart;
-  }
+  if (!choice.found) return without_part(Status::NoPart, part);
   return choice.clipped ? Status::PartClipped : Status::Ok;
 }
 

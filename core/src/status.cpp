@@ -10,6 +10,8 @@ const char* status_name(Status status) {
     case Status::PartClipped: return "clipped";
     case Status::PoolFull: return "pool_full";
     case Status::BudgetSpent: return "budget_spent";
+    case Status::RunsFull: return "runs_full";
+    case Status::BoundaryFull: return "boundary_full";
     case Status::FrameTooLarge: return "frame_too_large";
     case Status::InvalidImage: return "invalid_image";
     case Status::InvalidConfig: return "invalid_config";
@@ -25,6 +27,8 @@ const char* status_message(Status status) {
     case Status::PartClipped: return "every part in view touches the frame border";
     case Status::PoolFull: return "the quadtree node pool filled before a grasp was found";
     case Status::BudgetSpent: return "the work budget of first contacts was spent before a grasp was found";
+    case Status::RunsFull: return "the frame is too cluttered or noisy: more runs than the run capacity";
+    case Status::BoundaryFull: return "the part's boundary is longer than the boundary capacity";
     case Status::FrameTooLarge: return "the frame exceeds the compile-time frame capacity";
     case Status::InvalidImage: return "the image view is empty, null or has a short stride";
     case Status::InvalidConfig: return "a planner setting is out of its valid range";

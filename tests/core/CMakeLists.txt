@@ -15,7 +15,7 @@ if(NOT QUADGRASP_SANITIZE)
 endif()
 
 quadgrasp_add_core(quadgrasp_core_small QUADGRASP_MAX_WIDTH=128 QUADGRASP_MAX_HEIGHT=128
-                   QUADGRASP_MAX_NODES=8)
+                   QUADGRASP_MAX_NODES=8 QUADGRASP_MAX_RUNS=600 QUADGRASP_MAX_BOUNDARY=1000)
 add_executable(quadgrasp_small_capacity_tests test_small_capacity.cpp drawn_parts.cpp)
 target_link_libraries(quadgrasp_small_capacity_tests PRIVATE quadgrasp_core_small quadgrasp_test_main)
 catch_discover_tests(quadgrasp_small_capacity_tests TEST_PREFIX "core-small/")

@@ -20,7 +20,7 @@ struct BoundaryPixel {
 };
 
 struct BoundaryList {
-  BoundaryPixel pixels[kMaxBoundaryPixels];
+  BoundaryPixel pixels[kMaxBoundaryPixels];  // config.hpp: sized for real parts
   std::uint32_t count;
 };
 
@@ -35,8 +35,9 @@ Point2f grey_direction(std::uint8_t grey);
 
 // A part pixel is on the boundary when one of its 4-neighbours is not part (or off-frame).
 // Writes `boundary_image` from `part_mask` (segmentation.hpp values) and lists the boundary;
-// `bits` is scratch for the normals (surface_normal.hpp).
-void encode_boundary(const ImageView& part_mask, const PartSummary& part, PartBits& bits,
+// `bits` is scratch for the normals (surface_normal.hpp). False when the boundary has more than
+// kMaxBoundaryPixels pixels: the list is then left empty and the image holds the part alone.
+bool encode_boundary(const ImageView& part_mask, const PartSummary& part, PartBits& bits,
                      const MutableImageView& boundary_image, BoundaryList& boundary);
 
 }  // namespace quadgrasp

@@ -2,11 +2,13 @@
 // Compile-time capacities of the planner. Every buffer the planner uses is sized from these
 // numbers and lives in one Workspace (workspace.hpp); nothing is allocated at run time.
 //
-// To change them, define the macros before including any quadgrasp header, or pass them to the
-// compiler for the whole build, e.g. `-DQUADGRASP_MAX_WIDTH=320 -DQUADGRASP_MAX_HEIGHT=240`
-// (CMake: `-DQUADGRASP_MAX_FRAME=320x240` sets both). A frame larger than the capacity is
-// reported as Status::FrameTooLarge, never written past. `quadgrasp-bench memory` prints
-// sizeof(Workspace) for a few capacities.
+// They come from CMake options for the whole build (core/CMakeLists.txt): QUADGRASP_MAX_FRAME
+// (e.g. 640x480), QUADGRASP_MAX_RUNS, QUADGRASP_MAX_BOUNDARY, QUADGRASP_MAX_NODES,
+// QUADGRASP_MAX_CANDIDATES, each becoming the macro of the same name (the frame becomes
+// QUADGRASP_MAX_WIDTH and QUADGRASP_MAX_HEIGHT). The defaults are sized for real parts, not for
+// the worst frame imaginable; a frame that needs more than a capacity gets that capacity's own
+// Status (FrameTooLarge, RunsFull, BoundaryFull, PoolFull), never a write past the end.
+// `quadgrasp-bench memory` prints every buffer at a few capacities.
 #include <cstddef>
 #include <cstdint>
 
@@ -16,11 +18,18 @@
 #ifndef QUADGRASP_MAX_HEIGHT
 #define QUADGRASP_MAX_HEIGHT 1024
 #endif
+// 0: derived from the frame capacity (below).
+#ifndef QUADGRASP_MAX_RUNS
+#define QUADGRASP_MAX_RUNS 0
+#endif
+#ifndef QUADGRASP_MAX_BOUNDARY
+#define QUADGRASP_MAX_BOUNDARY 0
+#endif
 #ifndef QUADGRASP_MAX_NODES
-#define QUADGRASP_MAX_NODES 32768
+#define QUADGRASP_MAX_NODES 4096
 #endif
 #ifndef QUADGRASP_MAX_CANDIDATES
-#define QUADGRASP_MAX_CANDIDATES 16384
+#define QUADGRASP_MAX_CANDIDATES 1024
 #endif
 #ifndef QUADGRASP_MAX_ALTERNATIVES
 #define QUADGRASP_MAX_ALTERNATIVES 4
@@ -32,18 +41,28 @@ constexpr int kMaxWidth = QUADGRASP_MAX_WIDTH;
 constexpr int kMaxHeight = QUADGRASP_MAX_HEIGHT;
 constexpr std::size_t kMaxPixels = std::size_t(kMaxWidth) * std::size_t(kMaxHeight);
 
-// A row of W pixels holds at most W/2+1 foreground runs and as many background runs, so these
-// capacities can never be exceeded by any frame that fits: segmentation has no overflow case.
-constexpr std::size_t kMaxRunsPerRow = std::size_t(kMaxWidth) / 2 + 2;
-constexpr std::size_t kMaxRuns = kMaxRunsPerRow * std::size_t(kMaxHeight);
+// Runs of each of segmentation's two run tables (background gaps, filled part runs). A real
+// scene has a few runs a row; one run per 24 pixels (27 a row at 640x480) leaves room for
+// clutter and texture, and the run tables share the boundary image's memory (workspace.hpp), so
+// this default costs nothing beyond it. A frame with more runs is Status::RunsFull. Parts are
+// indexed by their first run, so the run capacity bounds the parts as well.
+constexpr std::size_t kMaxRuns =
+    QUADGRASP_MAX_RUNS > 0 ? std::size_t(QUADGRASP_MAX_RUNS) : kMaxPixels / 24;
 
-// A boundary pixel has a 4-neighbour outside the part, so at most every pixel of a frame is one.
-constexpr std::size_t kMaxBoundaryPixels = kMaxPixels;
+// Boundary pixels of the chosen part: 16 per pixel of the frame's width plus height (17,920 at
+// 640x480), several times the outline of any real part that fits the frame (a 600x440 px
+// rectangle has 2,076). A longer boundary is Status::BoundaryFull.
+constexpr std::size_t kMaxBoundaryPixels =
+    QUADGRASP_MAX_BOUNDARY > 0 ? std::size_t(QUADGRASP_MAX_BOUNDARY)
+                               : 16 * (std::size_t(kMaxWidth) + std::size_t(kMaxHeight));
 
 // Quadtree windows kept over all levels of one plan; a plan that needs more stops expanding and
-// says so (Status::PoolFull if no level had found a grasp by then).
+// says so (Status::PoolFull if no level had found a grasp by then). 4096: a real part's ten
+// levels keep a few hundred to two thousand, and the work budget of first contacts ends a plan
+// before the most ragged worst case (`quadgrasp-bench worst`) fills the pool.
 constexpr std::size_t kMaxNodes = QUADGRASP_MAX_NODES;
-// First contacts examined in one level; more are counted, not stored (PlanResult::truncated).
+// Acceptable first contacts stored in one level for the collision checks; more are counted,
+// not stored (PlanResult::truncated). Half the default work budget of first contacts.
 constexpr std::size_t kMaxCandidatesPerLevel = QUADGRASP_MAX_CANDIDATES;
 // Grasps returned besides the best one.
 constexpr int kMaxAlternatives = QUADGRASP_MAX_ALTERNATIVES;
@@ -53,5 +72,6 @@ constexpr int kMaxLevels = 12;
 static_assert(kMaxWidth >= 16 && kMaxHeight >= 16, "frame capacity too small to plan on");
 static_assert(kMaxWidth <= 65535 && kMaxHeight <= 65535, "coordinates are stored as uint16");
 static_assert(kMaxNodes >= 1 && kMaxCandidatesPerLevel >= 1, "capacities must be non-zero");
+static_assert(kMaxRuns >= 2 && kMaxRuns <= 0x7fffffff, "run capacity out of range");
 
 }  // namespace quadgrasp

@@ -24,7 +24,8 @@ struct Run {
   std::uint32_t link;
 };
 
-// Runs of a frame, row by row: row y's runs are runs[row_begin[y] .. row_begin[y+1]).
+// Runs of a frame, row by row: row y's runs are runs[row_begin[y] .. row_begin[y+1]); at most
+// kMaxRuns (config.hpp).
 struct RunTable {
   Run runs[kMaxRuns];
   std::uint32_t row_begin[kMaxHeight + 1];
@@ -42,8 +43,9 @@ struct SegmentationBuffers {
 std::uint8_t otsu_threshold(const std::uint32_t histogram[256]);
 
 // Writes `part_mask` (same size as `image`) with kMaskBackground / kMaskObstacle / kMaskPart and
-// fills `part`. Returns Ok, NoPart (nothing separates, or only specks) or PartClipped (every
-// part touches the frame border; the largest is still marked so it can be looked at).
+// fills `part`. Returns Ok, NoPart (nothing separates, or only specks), PartClipped (every
+// part touches the frame border; the largest is still marked so it can be looked at) or
+// RunsFull (more runs than kMaxRuns: the mask is left empty).
 Status segment(const ImageView& image, const SegmentationConfig& config,
                SegmentationBuffers& buffers, const MutableImageView& part_mask,
                PartSummary& part);

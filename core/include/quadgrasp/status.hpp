@@ -10,6 +10,8 @@ enum class Status : unsigned char {
   PartClipped,     // the only parts in view touch the frame border: their extent is unknown
   PoolFull,        // the quadtree node pool filled before any level yielded a grasp
   BudgetSpent,     // PlannerConfig::max_first_contacts were examined without finding a grasp
+  RunsFull,        // the thresholded frame has more runs than the run capacity (kMaxRuns)
+  BoundaryFull,    // the chosen part's boundary exceeds the boundary capacity (kMaxBoundaryPixels)
   FrameTooLarge,   // the frame exceeds the compile-time capacity (config.hpp)
   InvalidImage,    // null data, zero size, or a stride shorter than the width
   InvalidConfig,   // a PlannerConfig value out of its documented range

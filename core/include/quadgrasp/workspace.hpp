@@ -25,8 +25,12 @@ struct Candidate {
 
 struct Workspace {
   std::uint8_t part_mask_pixels[kMaxPixels];
-  std::uint8_t boundary_image_pixels[kMaxPixels];
-  SegmentationBuffers segmentation;
+  // Segmentation's runs are dead once it has written the part mask, and the boundary image is
+  // only written after that: one memory serves both.
+  union {
+    std::uint8_t boundary_image_pixels[kMaxPixels];
+    SegmentationBuffers segmentation;
+  };
   PartBits part_bits;
   BoundaryList boundary;
   NodePool windows;
