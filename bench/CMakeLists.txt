@@ -45,6 +45,7 @@ add_library(quadgrasp_bench_parts STATIC
   phase_table.cpp
   worst_table.cpp
   memory_table.cpp
+  frames_command.cpp
   ${QUADGRASP_BENCH_FOOTPRINTS}
   $<TARGET_OBJECTS:quadgrasp_bench_footprint_linked>)
 target_include_directories(quadgrasp_bench_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

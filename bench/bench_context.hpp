@@ -34,5 +34,6 @@ int run_levels_command(BenchContext& context);
 int run_phases_command(BenchContext& context);
 int run_worst_command(BenchContext& context);
 int run_memory_command(BenchContext& context);
+int run_frames_command(BenchContext& context);
 
 }  // namespace quadgrasp::bench

@@ -45,7 +45,7 @@ bool parse_command(const std::string& word, Command& command) {
   } kCommands[] = {{"all", Command::All},       {"plan", Command::Plan},
                    {"levels", Command::Levels}, {"phases", Command::Phases},
                    {"worst", Command::Worst},   {"memory", Command::Memory},
-                   {"help", Command::Help}};
+                   {"frames", Command::Frames}, {"help", Command::Help}};
   for (const auto& c : kCommands)
     if (word == c.name) {
       command = c.command;
@@ -114,6 +114,10 @@ bool parse_command_line(int argc, const char* const* argv, BenchOptions& o, std:
       continue;
     }
     if (arg.rfind("--", 0) != 0) {
+      if (o.command == Command::Frames && o.frames_path.empty()) {
+        o.frames_path = arg;
+        continue;
+      }
       if (o.command != Command::Plan) {
         error = "unexpected argument '" + arg + "': only 'plan' takes image files";
         return false;
@@ -129,6 +133,10 @@ bool parse_command_line(int argc, const char* const* argv, BenchOptions& o, std:
   }
   if (o.command == Command::Plan && o.images.empty()) {
     error = "plan needs at least one IMAGE.pgm";
+    return false;
+  }
+  if (o.command == Command::Frames && o.frames_path.empty()) {
+    error = "frames needs the FILE to write";
     return false;
   }
   if (validate(o.config) != Status::Ok) {
@@ -152,6 +160,9 @@ commands:
                      exhaustive reference planner's time and cost ratio
   worst              inputs built to be hard, and the worst-case work bound
   memory             static footprint per frame capacity and peak stack of a plan
+  frames FILE        write the bundled silhouettes centred in --size frames and every
+                     worst case at --size to FILE, for the Cortex-M7 instruction count
+                     (docs/bench.md, "Instructions on the Cortex-M7")
 
 options:
   --runs N             measured runs per input (default: plan 10000, others 1000)

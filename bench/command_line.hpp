@@ -12,11 +12,12 @@ constexpr int kExitOk = 0;
 constexpr int kExitInputError = 1;  // an input or output file could not be read or written
 constexpr int kExitUsage = 2;       // unknown command or option, bad value
 
-enum class Command { All, Plan, Levels, Phases, Worst, Memory, Help };
+enum class Command { All, Plan, Levels, Phases, Worst, Memory, Frames, Help };
 
 struct BenchOptions {
   Command command = Command::All;
   std::vector<std::string> images;  // plan
+  std::string frames_path;          // frames: the file to write
   int runs = 0;                     // 0: the command's default
   int warmup = 100;
   int exhaustive_runs = 20;

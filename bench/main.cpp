@@ -45,6 +45,8 @@ int run(BenchContext& context) {
       return run_worst_command(context);
     case Command::Memory:
       return run_memory_command(context);
+    case Command::Frames:
+      return run_frames_command(context);
     default:
       break;
   }

@@ -99,17 +99,30 @@ void background_runs(std::uint8_t* classes, int width, Emit emit) {
 }
 
 // Four interleaved histograms, summed at the end, so consecutive equal pixels do not wait on
-// each other's increment.
+// each other's increment. Eight equal pixels (the background around a part, the inside of a
+// silhouette) are one increment by 8: a frame of large uniform areas costs one compare per
+// eight pixels, a textured one barely more than before.
 void histogram_of(const ImageView& image, std::uint32_t histogram[256]) {
   std::uint32_t partial[4][256] = {};
+  constexpr std::uint64_t kEveryByte = 0x0101010101010101ull;
   for (int y = 0; y < image.height; ++y) {
     const std::uint8_t* row = image.row(y);
     int x = 0;
-    for (; x + 4 <= image.width; x += 4) {
+    for (; x + 8 <= image.width; x += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, row + x, 8);
+      if (word == row[x] * kEveryByte) {
+        partial[0][row[x]] += 8;
+        continue;
+      }
       ++partial[0][row[x]];
       ++partial[1][row[x + 1]];
       ++partial[2][row[x + 2]];
       ++partial[3][row[x + 3]];
+      ++partial[0][row[x + 4]];
+      ++partial[1][row[x + 5]];
+      ++partial[2][row[x + 6]];
+      ++partial[3][row[x + 7]];
     }
     for (; x < image.width; ++x) ++partial[0][row[x]];
   }

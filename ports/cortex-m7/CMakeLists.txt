@@ -6,6 +6,13 @@
 #                                      result and its cost in cycles for a debugger
 #   quadgrasp-cortex-m7-emulator.elf  for QEMU's mps2-an500: plans once, prints the plan's
 #                                      determinism record over semihosting, exits
+#   quadgrasp-cortex-m7-icount.elf    for QEMU's mps2-an500 under -icount: plans the bench's
+#                                      frames, prints the instructions of each plan
+#
+# QUADGRASP_FIRMWARE_MEMORY names the example board's memory file (the presets choose it with
+# the frame capacity); the link fails when the image does not fit it.
+set(QUADGRASP_FIRMWARE_MEMORY "cortex_m7_example.ld" CACHE STRING
+    "Memory file of the example image (ports/cortex-m7/*.ld)")
 get_filename_component(toolchain_dir ${CMAKE_CXX_COMPILER} DIRECTORY)
 find_program(QUADGRASP_ARM_NM arm-none-eabi-nm HINTS ${toolchain_dir} REQUIRED)
 find_program(QUADGRASP_ARM_SIZE arm-none-eabi-size HINTS ${toolchain_dir} REQUIRED)
@@ -17,6 +24,7 @@ add_library(quadgrasp_cortex_m7_firmware STATIC
   cycle_counter_clock.cpp
   plan_text.cpp
   semihosting.cpp
+  systick_counter.cpp
 )
 target_link_libraries(quadgrasp_cortex_m7_firmware PUBLIC quadgrasp_core quadgrasp_hal)
 target_compile_options(quadgrasp_cortex_m7_firmware PRIVATE -Werror)
@@ -45,5 +53,6 @@ function(add_cortex_m7_image name main_source linker_script)
     VERBATIM)
 endfunction()
 
-add_cortex_m7_image(quadgrasp-cortex-m7-example main.cpp cortex_m7_example.ld)
+add_cortex_m7_image(quadgrasp-cortex-m7-example main.cpp ${QUADGRASP_FIRMWARE_MEMORY})
 add_cortex_m7_image(quadgrasp-cortex-m7-emulator emulator_main.cpp qemu_mps2_an500.ld)
+add_cortex_m7_image(quadgrasp-cortex-m7-icount icount_main.cpp qemu_mps2_an500.ld)

@@ -3,6 +3,6 @@
 namespace quadgrasp::cortex_m7 {
 
 __attribute__((section(".axisram"))) Workspace firmware_workspace;
-__attribute__((section(".axisram"))) std::uint8_t frame_buffer[kDrawnWidth * kDrawnHeight];
+__attribute__((section(".axisram"))) std::uint8_t frame_buffer[kMaxPixels];
 
 }  // namespace quadgrasp::cortex_m7

@@ -10,9 +10,10 @@
 namespace quadgrasp::cortex_m7 {
 
 static_assert(kDrawnWidth <= kMaxWidth && kDrawnHeight <= kMaxHeight,
-              "build with -DQUADGRASP_MAX_WIDTH/HEIGHT of at least 160x120 (the preset does)");
+              "build with QUADGRASP_MAX_FRAME of at least 160x120 (the presets do)");
 
 extern Workspace firmware_workspace;
-extern std::uint8_t frame_buffer[kDrawnWidth * kDrawnHeight];
+// A whole frame of the capacity, as a camera's DMA transfer would fill it.
+extern std::uint8_t frame_buffer[kMaxPixels];
 
 }  // namespace quadgrasp::cortex_m7

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Cross builds for robot controllers (docs/porting.md): aarch64 and armhf Linux build
 # everything and run the whole test suite under qemu-user; the Cortex-M7 firmware must link
-# without a heap (sizes printed), and on an emulated Cortex-M7 (qemu-system-arm, mps2-an500)
-# must print the plan the determinism test recorded on x86-64 for its frame, bit for bit.
+# without a heap into its controller's memory map (640x480 with external SDRAM; 320x240 in
+# 512 KiB of internal SRAM: the link fails when a region overflows, sizes printed), on an
+# emulated Cortex-M7 (qemu-system-arm, mps2-an500) must print the plan the determinism test
+# recorded on x86-64 for its frame, bit for bit, and under -icount must plan the bench's
+# frames within 2% of the recorded instructions.
 # Release builds in their own trees (build-<preset>), nothing shared with the host build.
 set -eu
 . scripts/lib.sh
@@ -65,6 +68,31 @@ for elf in "$images"/quadgrasp-cortex-m7-example.elf "$images"/quadgrasp-cortex-
   echo "no malloc, _sbrk or operator new/delete in $elf"
 done
 arm-none-eabi-size "$images"/quadgrasp-cortex-m7-example.elf
+
+# Each example image against its memory map: region use as the linker measured it (an
+# overflowing region already failed the link), and the workspace and frame where they belong.
+memory_use() {
+  local elf=$1 map_name=$2
+  echo "$elf ($map_name):"
+  arm-none-eabi-size -A "$elf" | awk '$1 ~ /^\.(isr_vector|text|ARM.exidx|init_array|data|bss|axisram|stack)$/ {print "  " $1, $2, "bytes at", sprintf("0x%08x", $3)}'
+}
+memory_use "$images"/quadgrasp-cortex-m7-example.elf "640x480, ports/cortex-m7/stm32h743_sdram.ld"
+sdram_start=$(arm-none-eabi-size -A "$images"/quadgrasp-cortex-m7-example.elf | awk '$1 == ".axisram" {print $3}')
+[ "$sdram_start" -ge $((0xC0000000)) ] ||
+  { echo "error: the 640x480 workspace is not in the external SDRAM" >&2; exit 1; }
+
+echo "--- cortex-m7-320x240: configure, build, link into 512 KiB of internal SRAM"
+cmake --preset cortex-m7-320x240 >/dev/null
+cmake --build --preset cortex-m7-320x240 -j"$jobs" --target quadgrasp-cortex-m7-example >/dev/null
+small_images=build-cortex-m7-320x240/ports/cortex-m7
+memory_use "$small_images"/quadgrasp-cortex-m7-example.elf "320x240, ports/cortex-m7/cortex_m7_example.ld"
+axisram=$(arm-none-eabi-size -A "$small_images"/quadgrasp-cortex-m7-example.elf | awk '$1 == ".axisram" {print $2}')
+[ "$axisram" -le $((512 * 1024)) ] ||
+  { echo "error: the 320x240 workspace and frame ($axisram bytes) exceed 512 KiB" >&2; exit 1; }
+echo "320x240: workspace and frame $axisram bytes of 524288 in internal AXI SRAM"
+
+echo "--- cortex-m7: instructions per plan under QEMU -icount, against their record"
+bash scripts/cortex-m7-instructions.sh
 
 echo "--- cortex-m7: the firmware's plan on an emulated Cortex-M7 against the x86-64 record"
 printed="$images/emulator-plan.txt"
