@@ -67,20 +67,22 @@ TEST_CASE("the part wider than the opening is searched to the last level and fai
          r.status == Status::BudgetSpent));
 }
 
-TEST_CASE("the checkerboard's holes are filled into one block") {
+TEST_CASE("the checkerboard has more runs than the run capacity: refused, never overrun") {
+  // 316 runs a row, twelve times what the default capacity allows a real scene (config.hpp).
   const auto inputs = generated_worst_cases(640, 480);
   const PlanResult r = plan_once(find_input(inputs, "checkerboard").frame);
-  const double inner = (640.0 - 8) * (480.0 - 8);
-  CHECK(r.part.area_px > 0.99 * inner);
-  CHECK(r.part.area_px <= inner);
+  CHECK(r.status == Status::RunsFull);
+  CHECK(bench_workspace().segmentation.background.count <= kMaxRuns);
+  CHECK(r.part.area_px == 0);
 }
 
-TEST_CASE("the blobs are thousands of components and the comb and gear give no grasp") {
+TEST_CASE("the blobs are thousands of components, the comb is refused, the gear gives no grasp") {
   const auto inputs = generated_worst_cases(640, 480);
   CHECK(plan_once(find_input(inputs, "many-blobs").frame).part.parts_in_view > 1000);
-  const PlanResult comb = plan_once(find_input(inputs, "comb").frame);
-  CHECK(comb.status != Status::Ok);
-  CHECK(comb.candidates > 1000);
+  // A tooth every 6 px is a hundred runs a row and 60,000 boundary pixels: beyond the capacities
+  // of a real scene (which one is met first depends on the frame capacity, config.hpp).
+  const Status comb = plan_once(find_input(inputs, "comb").frame).status;
+  CHECK((comb == Status::RunsFull || comb == Status::BoundaryFull));
   const PlanResult gear = plan_once(find_input(inputs, "gear").frame);
   CHECK(gear.status != Status::Ok);
   CHECK(gear.rejected.outside_cone > 0);

@@ -54,6 +54,17 @@ struct Classifier {
   bool part_darker;
 };
 
+// Rows whose pixels all equal their first: the frame above and below a part. Segmentation
+// gives each one run or none without classifying its pixels.
+struct UniformRows {
+  std::uint64_t words[(kMaxHeight + 63) / 64];
+  void mark(int y, bool uniform) {
+    const std::uint64_t bit = std::uint64_t(1) << (y & 63);
+    words[y >> 6] = uniform ? words[y >> 6] | bit : words[y >> 6] & ~bit;
+  }
+  bool has(int y) const { return (words[y >> 6] >> (y & 63)) & 1; }
+};
+
 // One row classified into 0 (background) / 1 (part) bytes: a branch-free loop the compiler
 // vectorises.
 void classify_row(const std::uint8_t* row, int width, Classifier c, std::uint8_t* out) {
@@ -102,19 +113,23 @@ void background_runs(std::uint8_t* classes, int width, Emit emit) {
 // each other's increment. Eight equal pixels (the background around a part, the inside of a
 // silhouette) are one increment by 8: a frame of large uniform areas costs one compare per
 // eight pixels, a textured one barely more than before.
-void histogram_of(const ImageView& image, std::uint32_t histogram[256]) {
+void histogram_of(const ImageView& image, std::uint32_t histogram[256], UniformRows& uniform) {
   std::uint32_t partial[4][256] = {};
   constexpr std::uint64_t kEveryByte = 0x0101010101010101ull;
   for (int y = 0; y < image.height; ++y) {
     const std::uint8_t* row = image.row(y);
+    const std::uint64_t first = row[0] * kEveryByte;
+    bool row_uniform = true;
     int x = 0;
     for (; x + 8 <= image.width; x += 8) {
       std::uint64_t word;
       std::memcpy(&word, row + x, 8);
       if (word == row[x] * kEveryByte) {
         partial[0][row[x]] += 8;
+        row_uniform &= word == first;
         continue;
       }
+      row_uniform = false;
       ++partial[0][row[x]];
       ++partial[1][row[x + 1]];
       ++partial[2][row[x + 2]];
@@ -124,7 +139,11 @@ void histogram_of(const ImageView& image, std::uint32_t histogram[256]) {
       ++partial[2][row[x + 6]];
       ++partial[3][row[x + 7]];
     }
-    for (; x < image.width; ++x) ++partial[0][row[x]];
+    for (; x < image.width; ++x) {
+      ++partial[0][row[x]];
+      row_uniform &= row[x] == row[0];
+    }
+    uniform.mark(y, row_uniform);
   }
   for (int v = 0; v < 256; ++v)
     histogram[v] = partial[0][v] + partial[1][v] + partial[2][v] + partial[3][v];
@@ -146,9 +165,9 @@ double border_mean(const ImageView& image) {
 // Threshold and polarity. A frame holding only 0 and one other value is a silhouette: its part
 // is the non-zero pixels, whatever the border says.
 Classifier choose_classifier(const ImageView& image, const SegmentationConfig& config,
-                             PartSummary& part) {
+                             PartSummary& part, UniformRows& uniform) {
   std::uint32_t histogram[256];
-  histogram_of(image, histogram);
+  histogram_of(image, histogram, uniform);
   int levels_used = 0;
   for (int v = 0; v < 256; ++v) levels_used += histogram[v] != 0;
   part.binary_input = levels_used <= 2 && histogram[0] != 0;
@@ -165,7 +184,8 @@ Classifier choose_classifier(const ImageView& image, const SegmentationConfig& c
 
 // Background runs of every row, 4-connected, with those reachable from the frame border joined
 // to the virtual run 0. False when the runs do not fit the table.
-bool label_background(const ImageView& image, Classifier c, RunTable& bg) {
+bool label_background(const ImageView& image, Classifier c, const UniformRows& uniform,
+                      RunTable& bg) {
   bg.count = 0;
   push_run(bg, 0, 0);  // the virtual "outside" run
   const int w = image.width, h = image.height;
@@ -173,8 +193,14 @@ bool label_background(const ImageView& image, Classifier c, RunTable& bg) {
   bool fits = true;
   for (int y = 0; y < h; ++y) {
     bg.row_begin[y] = bg.count;
-    classify_row(image.row(y), w, c, classes);
-    background_runs(classes, w, [&](int x0, int x1) { fits &= push_run(bg, x0, x1); });
+    if (uniform.has(y)) {
+      const std::uint8_t v = image.row(y)[0];
+      const bool part_pixel = c.part_darker ? v <= c.threshold : v > c.threshold;
+      if (!part_pixel) fits &= push_run(bg, 0, w);
+    } else {
+      classify_row(image.row(y), w, c, classes);
+      background_runs(classes, w, [&](int x0, int x1) { fits &= push_run(bg, x0, x1); });
+    }
     if (!fits) return false;
     bg.row_begin[y + 1] = bg.count;
     for (std::uint32_t r = bg.row_begin[y]; r < bg.row_begin[y + 1]; ++r) {
@@ -327,8 +353,9 @@ Status segment(const ImageView& image, const SegmentationConfig& config,
   part = PartSummary{};
   part.min_x = image.width;
   part.min_y = image.height;
-  const Classifier classifier = choose_classifier(image, config, part);
-  if (!label_background(image, classifier, buffers.background) ||
+  UniformRows uniform;
+  const Classifier classifier = choose_classifier(image, config, part, uniform);
+  if (!label_background(image, classifier, uniform, buffers.background) ||
       !label_filled(image, buffers.background, buffers.filled)) {
     clear_mask(image, part_mask);
     return without_part(Status::RunsFull, part);
