@@ -35,8 +35,8 @@ endfunction()
 # default. A preset or `-D` sets them; never CXXFLAGS (every user of the core must see the same).
 set(QUADGRASP_MAX_FRAME "" CACHE STRING "Frame capacity WIDTHxHEIGHT (default 1024x1024)")
 set(QUADGRASP_MAX_RUNS "" CACHE STRING "Runs per segmentation run table (default: one per 24 pixels)")
-set(QUADGRASP_MAX_BOUNDARY "" CACHE STRING "Boundary pixels of the part (default: 16 x (width + height))")
-set(QUADGRASP_MAX_NODES "" CACHE STRING "Quadtree windows of one plan (default 4096)")
+set(QUADGRASP_MAX_BOUNDARY "" CACHE STRING "Boundary pixels of the part (default: 14 x (width + height))")
+set(QUADGRASP_MAX_NODES "" CACHE STRING "Quadtree windows of one plan (default 6144)")
 set(QUADGRASP_MAX_CANDIDATES "" CACHE STRING "Acceptable candidates stored per level (default 1024)")
 
 set(quadgrasp_capacities)

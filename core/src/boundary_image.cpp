@@ -58,6 +58,23 @@ std::uint64_t boundary_bits(const PartBits& bits, int y, int w) {
   return here & ~(left & right & up & down);
 }
 
+// Interior 255 where the mask holds the part, 0 elsewhere, in [x0, x1) of a row. The part is
+// the only odd mask value, so eight pixels at a time are their low bits times 255: a loop the
+// compiler cannot vectorise byte by byte, since the two rows might overlap.
+void copy_part(const std::uint8_t* mask_row, int x0, int x1, std::uint8_t* out) {
+  static_assert((kMaskPart & 1) == 1 && (kMaskObstacle & 1) == 0 && (kMaskBackground & 1) == 0,
+                "copy_part reads the part from bit 0 of the mask");
+  constexpr std::uint64_t kLowBits = 0x0101010101010101ull;
+  int x = x0;
+  for (; x + 8 <= x1; x += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, mask_row + x, 8);
+    word = (word & kLowBits) * 0xFF;
+    std::memcpy(out + x, &word, 8);
+  }
+  for (; x < x1; ++x) out[x] = mask_row[x] == kMaskPart ? 255 : 0;
+}
+
 // Boundary pixels of the part, counted on the packed bits before any normal is computed, so
 // that a boundary too long for the list costs one pass over the bits.
 std::size_t count_boundary(const PartBits& bits, const PartSummary& part, int first_word,
@@ -84,8 +101,7 @@ bool encode_boundary(const ImageView& mask, const PartSummary& part, PartBits& b
     std::uint8_t* row = out.row(y);
     std::memset(row, 0, static_cast<std::size_t>(mask.width));
     if (!has_part || y < part.min_y || y > part.max_y) continue;
-    const std::uint8_t* here = mask.row(y);
-    for (int x = part.min_x; x <= part.max_x; ++x) row[x] = here[x] == kMaskPart ? 255 : 0;
+    copy_part(mask.row(y), part.min_x, part.max_x + 1, row);
     if (!fits) continue;  // the part alone, without its outline codes
     for (int w = first_word; w <= last_word; ++w) {
       std::uint64_t pending = boundary_bits(bits, y, w);

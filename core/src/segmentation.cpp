@@ -110,43 +110,55 @@ void background_runs(std::uint8_t* classes, int width, Emit emit) {
 }
 
 // Four interleaved histograms, summed at the end, so consecutive equal pixels do not wait on
-// each other's increment. Eight equal pixels (the background around a part, the inside of a
-// silhouette) are one increment by 8: a frame of large uniform areas costs one compare per
-// eight pixels, a textured one barely more than before.
-void histogram_of(const ImageView& image, std::uint32_t histogram[256], UniformRows& uniform) {
+// each other's increment. Equal pixels (the background around a part, the inside of a
+// silhouette) are counted 32 or 8 at a time: a frame of large uniform areas costs a few
+// compares per 32 pixels, a textured one barely more than one increment per pixel.
+struct Histogram {
   std::uint32_t partial[4][256] = {};
-  constexpr std::uint64_t kEveryByte = 0x0101010101010101ull;
-  for (int y = 0; y < image.height; ++y) {
-    const std::uint8_t* row = image.row(y);
+  static constexpr std::uint64_t kEveryByte = 0x0101010101010101ull;
+
+  // Eight pixels at row + x; false when they are not all `first`.
+  bool count_eight(const std::uint8_t* row, int x, std::uint64_t first) {
+    std::uint64_t word;
+    std::memcpy(&word, row + x, 8);
+    if (word == row[x] * kEveryByte) {
+      partial[0][row[x]] += 8;
+      return word == first;
+    }
+    for (int k = 0; k < 8; ++k) ++partial[k & 3][row[x + k]];
+    return false;
+  }
+
+  // One row; true when all its pixels equal the first.
+  bool count_row(const std::uint8_t* row, int width) {
     const std::uint64_t first = row[0] * kEveryByte;
-    bool row_uniform = true;
+    bool uniform = true;
     int x = 0;
-    for (; x + 8 <= image.width; x += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, row + x, 8);
-      if (word == row[x] * kEveryByte) {
-        partial[0][row[x]] += 8;
-        row_uniform &= word == first;
+    for (; x + 32 <= width; x += 32) {
+      std::uint64_t words[4];
+      std::memcpy(words, row + x, 32);
+      const std::uint64_t same = row[x] * kEveryByte;
+      if (((words[0] ^ same) | (words[1] ^ same) | (words[2] ^ same) | (words[3] ^ same)) == 0) {
+        partial[0][row[x]] += 32;
+        uniform &= same == first;
         continue;
       }
-      row_uniform = false;
-      ++partial[0][row[x]];
-      ++partial[1][row[x + 1]];
-      ++partial[2][row[x + 2]];
-      ++partial[3][row[x + 3]];
-      ++partial[0][row[x + 4]];
-      ++partial[1][row[x + 5]];
-      ++partial[2][row[x + 6]];
-      ++partial[3][row[x + 7]];
+      for (int k = 0; k < 32; k += 8) uniform &= count_eight(row, x + k, first);
     }
-    for (; x < image.width; ++x) {
+    for (; x + 8 <= width; x += 8) uniform &= count_eight(row, x, first);
+    for (; x < width; ++x) {
       ++partial[0][row[x]];
-      row_uniform &= row[x] == row[0];
+      uniform &= row[x] == row[0];
     }
-    uniform.mark(y, row_uniform);
+    return uniform;
   }
+};
+
+void histogram_of(const ImageView& image, std::uint32_t histogram[256], UniformRows& uniform) {
+  Histogram h;
+  for (int y = 0; y < image.height; ++y) uniform.mark(y, h.count_row(image.row(y), image.width));
   for (int v = 0; v < 256; ++v)
-    histogram[v] = partial[0][v] + partial[1][v] + partial[2][v] + partial[3][v];
+    histogram[v] = h.partial[0][v] + h.partial[1][v] + h.partial[2][v] + h.partial[3][v];
 }
 
 double border_mean(const ImageView& image) {

@@ -26,7 +26,7 @@
 #define QUADGRASP_MAX_BOUNDARY 0
 #endif
 #ifndef QUADGRASP_MAX_NODES
-#define QUADGRASP_MAX_NODES 4096
+#define QUADGRASP_MAX_NODES 6144
 #endif
 #ifndef QUADGRASP_MAX_CANDIDATES
 #define QUADGRASP_MAX_CANDIDATES 1024
@@ -49,20 +49,22 @@ constexpr std::size_t kMaxPixels = std::size_t(kMaxWidth) * std::size_t(kMaxHeig
 constexpr std::size_t kMaxRuns =
     QUADGRASP_MAX_RUNS > 0 ? std::size_t(QUADGRASP_MAX_RUNS) : kMaxPixels / 24;
 
-// Boundary pixels of the chosen part: 16 per pixel of the frame's width plus height (17,920 at
+// Boundary pixels of the chosen part: 14 per pixel of the frame's width plus height (15,680 at
 // 640x480), several times the outline of any real part that fits the frame (a 600x440 px
-// rectangle has 2,076). A longer boundary is Status::BoundaryFull.
+// rectangle has 2,076; the longest of the 343 real images measured, 3,238). A longer boundary
+// is Status::BoundaryFull.
 constexpr std::size_t kMaxBoundaryPixels =
     QUADGRASP_MAX_BOUNDARY > 0 ? std::size_t(QUADGRASP_MAX_BOUNDARY)
-                               : 16 * (std::size_t(kMaxWidth) + std::size_t(kMaxHeight));
+                               : 14 * (std::size_t(kMaxWidth) + std::size_t(kMaxHeight));
 
 // Quadtree windows kept over all levels of one plan; a plan that needs more stops expanding and
-// says so (Status::PoolFull if no level had found a grasp by then). 4096: a real part's ten
-// levels keep a few hundred to two thousand, and the work budget of first contacts ends a plan
-// before the most ragged worst case (`quadgrasp-bench worst`) fills the pool.
+// says so (Status::PoolFull if no level had found a grasp by then). 6144: the real part that
+// kept the most windows of the 343 images measured kept 3,920, searching ten levels without a
+// grasp; a part with a grasp stops far earlier.
 constexpr std::size_t kMaxNodes = QUADGRASP_MAX_NODES;
 // Acceptable first contacts stored in one level for the collision checks; more are counted,
-// not stored (PlanResult::truncated). Half the default work budget of first contacts.
+// not stored (PlanResult::truncated). Half the default work budget of first contacts; the most
+// a real part's level held in the 343 images measured was 458.
 constexpr std::size_t kMaxCandidatesPerLevel = QUADGRASP_MAX_CANDIDATES;
 // Grasps returned besides the best one.
 constexpr int kMaxAlternatives = QUADGRASP_MAX_ALTERNATIVES;
