@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "quadgrasp/socketcan/can_gripper_session.hpp"
+#include "quadgrasp/version.hpp"
 
 namespace {
 
@@ -14,6 +15,7 @@ const char kUsage[] =
     "usage: quadgrasp-can-gripper --iface IFACE [--node N] [--counts-per-mm C] [--max-width MM]\n"
     "                             [--homing-method M] [--sdo-timeout-ms T] [--heartbeat-timeout-ms T]\n"
     "                             [--drive-consumer-timeout-ms T] COMMAND\n"
+    "       quadgrasp-can-gripper --help | --version\n"
     "  status                                   bring up and print the jaw width\n"
     "  move WIDTH_MM [--speed MM_S]             open or close to a width\n"
     "  grasp WIDTH_MM [--speed MM_S] [--force F] [--eps-inner MM] [--eps-outer MM] [--timeout-ms T]\n"
@@ -43,6 +45,10 @@ int main(int argc, char** argv) {
     double value = 0;
     if (!std::strcmp(arg, "--help") || !std::strcmp(arg, "-h")) {
       std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (!std::strcmp(arg, "--version")) {
+      std::printf("quadgrasp-can-gripper %s\n", quadgrasp::kVersion);
       return 0;
     }
     if (arg[0] != '-') {
