@@ -18,7 +18,9 @@ std::uint64_t steps(double distance, double step) {
 WorkBound work_bound(const PlannerConfig& config, std::uint64_t frame_pixels) {
   WorkBound b;
   b.levels = config.max_level;
-  b.boundary_pixels = frame_pixels;
+  // No more boundary than the frame has pixels, and no more than the list holds: a longer
+  // boundary ends the plan with Status::BoundaryFull before the quadtree starts.
+  b.boundary_pixels = std::min<std::uint64_t>(frame_pixels, kMaxBoundaryPixels);
   // Level L holds at most 4^(L-1) windows, each with boundary, and the pool caps their sum.
   std::uint64_t windows = 0, per_level = 1, checks = 0;
   for (int level = 1; level <= b.levels; ++level, per_level *= 4) {
@@ -32,7 +34,7 @@ WorkBound work_bound(const PlannerConfig& config, std::uint64_t frame_pixels) {
   // A pixel is tried as a first contact once per plan, however many midlines meet it, and no
   // plan tries more than its work budget.
   b.candidates = std::min<std::uint64_t>(
-      std::min<std::uint64_t>(windows * kContactsPerWindow, frame_pixels),
+      std::min<std::uint64_t>(windows * kContactsPerWindow, b.boundary_pixels),
       config.max_first_contacts);
   const GripperModel& g = config.gripper;
   const std::uint64_t march = steps(g.max_opening_px, kMarchStepPx) + kBisectionSteps;
@@ -49,7 +51,7 @@ WorkBound work_bound(const PlannerConfig& config, std::uint64_t frame_pixels) {
   b.samples_per_check = steps(g.max_opening_px, kMarchStepPx) + 2 * finger;
   // Per level: three partitions, the orientation spread and the midline scan read every boundary
   // pixel of the level once each.
-  b.boundary_visits = static_cast<std::uint64_t>(b.levels) * frame_pixels * 5;
+  b.boundary_visits = static_cast<std::uint64_t>(b.levels) * b.boundary_pixels * 5;
   return b;
 }
 

@@ -78,12 +78,14 @@ TEST_CASE("the work bound follows the pool, the levels and the gripper") {
   CHECK(b.collision_checks <= b.candidates);
   // 1 + 4 + ... + 4^9 windows exceed the pool: the pool is the limit.
   CHECK(b.windows == kMaxNodes);
-  // Each pixel is tried once, and no more than the work budget.
+  // Each boundary pixel (at most the list's capacity) is tried once, and no more than the work
+  // budget.
   CHECK(b.candidates == config.max_first_contacts);
   PlannerConfig unbudgeted = config;
   unbudgeted.max_first_contacts = 0xffffffffu;
   CHECK(work_bound(unbudgeted, 640 * 480).candidates ==
-        std::min<std::uint64_t>(kMaxNodes * kContactsPerWindow, 640 * 480));
+        std::min<std::uint64_t>(kMaxNodes * kContactsPerWindow,
+                                std::min<std::uint64_t>(640 * 480, kMaxBoundaryPixels)));
   config.max_level = 3;
   CHECK(work_bound(config, 640 * 480).windows == 1 + 4 + 16);
   PlannerConfig wide;
