@@ -24,12 +24,15 @@ void unite(Run* runs, std::uint32_t a, std::uint32_t b) {
   else if (b < a) runs[a].link = b;
 }
 
-void push_run(RunTable& table, int x0, int x1) {
+// False, and nothing written, when the table is full.
+bool push_run(RunTable& table, int x0, int x1) {
+  if (table.count == kMaxRuns) return false;
   Run& run = table.runs[table.count];
   run.x0 = static_cast<std::uint16_t>(x0);
   run.x1 = static_cast<std::uint16_t>(x1);
   run.link = table.count;
   ++table.count;
+  return true;
 }
 
 // Joins the runs of two consecutive rows that touch. `reach` is 0 for 4-connectivity (runs must
@@ -49,6 +52,17 @@ void join_rows(RunTable& table, int y, int reach) {
 struct Classifier {
   std::uint8_t threshold;
   bool part_darker;
+};
+
+// Rows whose pixels all equal their first: the frame above and below a part. Segmentation
+// gives each one run or none without classifying its pixels.
+struct UniformRows {
+  std::uint64_t words[(kMaxHeight + 63) / 64];
+  void mark(int y, bool uniform) {
+    const std::uint64_t bit = std::uint64_t(1) << (y & 63);
+    words[y >> 6] = uniform ? words[y >> 6] | bit : words[y >> 6] & ~bit;
+  }
+  bool has(int y) const { return (words[y >> 6] >> (y & 63)) & 1; }
 };
 
 // One row classified into 0 (background) / 1 (part) bytes: a branch-free loop the compiler
@@ -96,22 +110,55 @@ void background_runs(std::uint8_t* classes, int width, Emit emit) {
 }
 
 // Four interleaved histograms, summed at the end, so consecutive equal pixels do not wait on
-// each other's increment.
-void histogram_of(const ImageView& image, std::uint32_t histogram[256]) {
+// each other's increment. Equal pixels (the background around a part, the inside of a
+// silhouette) are counted 32 or 8 at a time: a frame of large uniform areas costs a few
+// compares per 32 pixels, a textured one barely more than one increment per pixel.
+struct Histogram {
   std::uint32_t partial[4][256] = {};
-  for (int y = 0; y < image.height; ++y) {
-    const std::uint8_t* row = image.row(y);
-    int x = 0;
-    for (; x + 4 <= image.width; x += 4) {
-      ++partial[0][row[x]];
-      ++partial[1][row[x + 1]];
-      ++partial[2][row[x + 2]];
-      ++partial[3][row[x + 3]];
+  static constexpr std::uint64_t kEveryByte = 0x0101010101010101ull;
+
+  // Eight pixels at row + x; false when they are not all `first`.
+  bool count_eight(const std::uint8_t* row, int x, std::uint64_t first) {
+    std::uint64_t word;
+    std::memcpy(&word, row + x, 8);
+    if (word == row[x] * kEveryByte) {
+      partial[0][row[x]] += 8;
+      return word == first;
     }
-    for (; x < image.width; ++x) ++partial[0][row[x]];
+    for (int k = 0; k < 8; ++k) ++partial[k & 3][row[x + k]];
+    return false;
   }
+
+  // One row; true when all its pixels equal the first.
+  bool count_row(const std::uint8_t* row, int width) {
+    const std::uint64_t first = row[0] * kEveryByte;
+    bool uniform = true;
+    int x = 0;
+    for (; x + 32 <= width; x += 32) {
+      std::uint64_t words[4];
+      std::memcpy(words, row + x, 32);
+      const std::uint64_t same = row[x] * kEveryByte;
+      if (((words[0] ^ same) | (words[1] ^ same) | (words[2] ^ same) | (words[3] ^ same)) == 0) {
+        partial[0][row[x]] += 32;
+        uniform &= same == first;
+        continue;
+      }
+      for (int k = 0; k < 32; k += 8) uniform &= count_eight(row, x + k, first);
+    }
+    for (; x + 8 <= width; x += 8) uniform &= count_eight(row, x, first);
+    for (; x < width; ++x) {
+      ++partial[0][row[x]];
+      uniform &= row[x] == row[0];
+    }
+    return uniform;
+  }
+};
+
+void histogram_of(const ImageView& image, std::uint32_t histogram[256], UniformRows& uniform) {
+  Histogram h;
+  for (int y = 0; y < image.height; ++y) uniform.mark(y, h.count_row(image.row(y), image.width));
   for (int v = 0; v < 256; ++v)
-    histogram[v] = partial[0][v] + partial[1][v] + partial[2][v] + partial[3][v];
+    histogram[v] = h.partial[0][v] + h.partial[1][v] + h.partial[2][v] + h.partial[3][v];
 }
 
 double border_mean(const ImageView& image) {
@@ -130,9 +177,9 @@ double border_mean(const ImageView& image) {
 // Threshold and polarity. A frame holding only 0 and one other value is a silhouette: its part
 // is the non-zero pixels, whatever the border says.
 Classifier choose_classifier(const ImageView& image, const SegmentationConfig& config,
-                             PartSummary& part) {
+                             PartSummary& part, UniformRows& uniform) {
   std::uint32_t histogram[256];
-  histogram_of(image, histogram);
+  histogram_of(image, histogram, uniform);
   int levels_used = 0;
   for (int v = 0; v < 256; ++v) levels_used += histogram[v] != 0;
   part.binary_input = levels_used <= 2 && histogram[0] != 0;
@@ -148,16 +195,25 @@ Classifier choose_classifier(const ImageView& image, const SegmentationConfig& c
 }
 
 // Background runs of every row, 4-connected, with those reachable from the frame border joined
-// to the virtual run 0.
-void label_background(const ImageView& image, Classifier c, RunTable& bg) {
+// to the virtual run 0. False when the runs do not fit the table.
+bool label_background(const ImageView& image, Classifier c, const UniformRows& uniform,
+                      RunTable& bg) {
   bg.count = 0;
   push_run(bg, 0, 0);  // the virtual "outside" run
   const int w = image.width, h = image.height;
   std::uint8_t classes[kMaxWidth + 64];
+  bool fits = true;
   for (int y = 0; y < h; ++y) {
     bg.row_begin[y] = bg.count;
-    classify_row(image.row(y), w, c, classes);
-    background_runs(classes, w, [&bg](int x0, int x1) { push_run(bg, x0, x1); });
+    if (uniform.has(y)) {
+      const std::uint8_t v = image.row(y)[0];
+      const bool part_pixel = c.part_darker ? v <= c.threshold : v > c.threshold;
+      if (!part_pixel) fits &= push_run(bg, 0, w);
+    } else {
+      classify_row(image.row(y), w, c, classes);
+      background_runs(classes, w, [&](int x0, int x1) { fits &= push_run(bg, x0, x1); });
+    }
+    if (!fits) return false;
     bg.row_begin[y + 1] = bg.count;
     for (std::uint32_t r = bg.row_begin[y]; r < bg.row_begin[y + 1]; ++r) {
       const Run& run = bg.runs[r];
@@ -165,24 +221,40 @@ void label_background(const ImageView& image, Classifier c, RunTable& bg) {
     }
     if (y > 0) join_rows(bg, y, 0);
   }
+  return true;
 }
 
-// Filled part runs: the complement of the outside background, so holes become part.
-void label_filled(const ImageView& image, RunTable& bg, RunTable& filled) {
+// Filled part runs: the complement of the outside background, so holes become part. False
+// when they do not fit the table.
+bool label_filled(const ImageView& image, RunTable& bg, RunTable& filled) {
   filled.count = 0;
   const int w = image.width;
   for (int y = 0; y < image.height; ++y) {
     filled.row_begin[y] = filled.count;
     int x = 0;
+    bool fits = true;
     for (std::uint32_t r = bg.row_begin[y]; r < bg.row_begin[y + 1]; ++r) {
       if (find_root(bg.runs, r) != 0) continue;  // a hole: stays part
-      if (bg.runs[r].x0 > x) push_run(filled, x, bg.runs[r].x0);
+      if (bg.runs[r].x0 > x) fits &= push_run(filled, x, bg.runs[r].x0);
       x = bg.runs[r].x1;
     }
-    if (x < w) push_run(filled, x, w);
+    if (x < w) fits &= push_run(filled, x, w);
+    if (!fits) return false;
     filled.row_begin[y + 1] = filled.count;
     if (y > 0) join_rows(filled, y, 1);
   }
+  return true;
+}
+
+Status without_part(Status status, PartSummary& part) {
+  part.min_x = part.min_y = 0;
+  part.max_x = part.max_y = -1;
+  return status;
+}
+
+void clear_mask(const ImageView& image, const MutableImageView& mask) {
+  for (int y = 0; y < image.height; ++y)
+    std::memset(mask.row(y), kMaskBackground, static_cast<std::size_t>(image.width));
 }
 
 constexpr std::uint32_t kTouchesBorder = 0x80000000u;
@@ -293,19 +365,19 @@ Status segment(const ImageView& image, const SegmentationConfig& config,
   part = PartSummary{};
   part.min_x = image.width;
   part.min_y = image.height;
-  const Classifier classifier = choose_classifier(image, config, part);
-  label_background(image, classifier, buffers.background);
-  label_filled(image, buffers.background, buffers.filled);
+  UniformRows uniform;
+  const Classifier classifier = choose_classifier(image, config, part, uniform);
+  if (!label_background(image, classifier, uniform, buffers.background) ||
+      !label_filled(image, buffers.background, buffers.filled)) {
+    clear_mask(image, part_mask);
+    return without_part(Status::RunsFull, part);
+  }
   measure_components(image, buffers.filled, buffers.component_area);
   const Choice choice = choose_part(buffers.filled, buffers.component_area,
                                     config.min_part_area_px, part.parts_in_view);
   rasterise(image, buffers.filled, buffers.component_area, config.min_part_area_px,
             choice.found ? choice.root : 0xffffffffu, part_mask, part);
-  if (!choice.found) {
-    part.min_x = part.min_y = 0;
-    part.max_x = part.max_y = -1;
-    return Status::NoPart;
-  }
+  if (!choice.found) return without_part(Status::NoPart, part);
   return choice.clipped ? Status::PartClipped : Status::Ok;
 }
 
