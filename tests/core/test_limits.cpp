@@ -1,0 +1,109 @@
+// The planner at its limits: what it does when a capacity, a bound or the gripper's opening is
+// reached must be what it says.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+
+#include "candidate_evaluation.hpp"
+#include "drawn_comb.hpp"
+#include "planning_fixture.hpp"
+#include "quadgrasp/search_limits.hpp"
+
+using namespace quadgrasp;
+using namespace quadgrasp::test;
+
+namespace {
+
+// Runs of boundary pixels (codes 1..254) along row y in [x0, x1) or column x in [y0, y1).
+int boundary_runs(const ImageView& boundary, int fixed, int from, int to, bool along_row) {
+  int runs = 0;
+  bool previous = false;
+  for (int v = from; v < to; ++v) {
+    const std::uint8_t code = along_row ? boundary.at(v, fixed) : boundary.at(fixed, v);
+    const bool on = code != 0 && code != 255;
+    runs += on && !previous;
+    previous = on;
+  }
+  return runs;
+}
+
+Candidate candidate_across(float x1, float x2, float y, float cost) {
+  Candidate c{};
+  c.contacts.p1 = {x1, y};
+  c.contacts.p2 = {x2, y};
+  c.contacts.axis = {1.0f, 0.0f};
+  c.contacts.normal1 = {1.0f, 0.0f};
+  c.contacts.normal2 = {-1.0f, 0.0f};
+  c.contacts.width = x2 - x1;
+  c.cost = cost;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("a grasp fits the opening with its clearance on both sides") {
+  Canvas canvas(256, 256);
+  canvas.fill_rectangle(128, 128, 158, 158, 0);
+  PlannerConfig config;  // 160 px opening, 2 px clearance: 158 + 2 x 2 does not fit
+  const PlanResult r = plan_on(canvas, config);
+  if (r.status == Status::Ok) {
+    INFO("width " << r.grasp.width_px);
+    CHECK(r.grasp.width_px + 2.0f * config.gripper.clearance_px <=
+          config.gripper.max_opening_px);
+  }
+  CHECK(r.status == Status::NoGrasp);
+  CHECK(r.rejected.too_wide > 0);
+  config.gripper.max_opening_px = 163;  // now it fits, with half a pixel to spare
+  const PlanResult wider = plan_on(canvas, config);
+  REQUIRE(wider.status == Status::Ok);
+  CHECK(wider.grasp.width_px + 2.0f * config.gripper.clearance_px <= 163.0f);
+  config.gripper.clearance_px = 81.5f;  // no grasp can fit: the config is refused
+  CHECK(plan_on(canvas, config).status == Status::InvalidConfig);
+}
+
+TEST_CASE("every midline crossing of a window is a candidate: a 40-tooth comb keeps all 82") {
+  const Canvas comb = drawn_comb(40);
+  PlannerConfig config;
+  config.max_level = 1;
+  const PlanResult r = plan_on(comb, config);
+  const ImageView boundary = shared_workspace().boundary_image();
+  const PartSummary& p = r.part;
+  const int x_mid = p.min_x + (p.max_x + 1 - p.min_x) / 2;
+  const int y_mid = p.min_y + (p.max_y + 1 - p.min_y) / 2;
+  const int crossings = boundary_runs(boundary, y_mid, p.min_x, p.max_x + 1, true) +
+                        boundary_runs(boundary, x_mid, p.min_y, p.max_y + 1, false);
+  CHECK(crossings >= 82);
+  // The one pixel where the two midlines cross may be counted by both runs.
+  CHECK(r.levels[1].candidates >= std::uint32_t(crossings - 1));
+  CHECK(r.levels[1].candidates <= std::uint32_t(crossings));
+  CHECK(crossings <= kContactsPerWindow);
+}
+
+TEST_CASE("with early stopping off, a cheaper grasp of a later level is not skipped") {
+  // Candidates are ordered by cost in 0.01 steps, then width, so within one step a costlier but
+  // narrower candidate comes first; one cheaper than the earlier levels' best may follow it.
+  Workspace& ws = shared_workspace();
+  ws.width = 64;
+  ws.height = 64;
+  std::memset(ws.part_mask_pixels, 0, 64 * 64);           // nothing for a finger to hit
+  std::memset(ws.boundary_image_pixels, 255, 64 * 64);    // every segment inside
+  PlannerConfig config;
+  config.early_stopping = false;
+  PlanResult result;
+  CandidateEvaluation evaluation(config, ws, result);
+  ws.candidates[0] = candidate_across(20.0f, 40.0f, 32.0f, 0.309f);  // narrower, costlier
+  ws.candidates[1] = candidate_across(20.0f, 42.0f, 30.0f, 0.301f);
+  ws.candidate_count = 2;
+  const float best_of_earlier_levels = 0.305f;
+  REQUIRE(evaluation.select(3, best_of_earlier_levels));
+  CHECK(result.grasp.cost == Approx(0.301f));
+  CHECK(result.grasp.level == 3);
+}
+
+TEST_CASE("a frame without a part reports a finite centroid") {
+  Canvas canvas(64, 48, 0);
+  const PlanResult r = plan_on(canvas);
+  CHECK(r.status == Status::NoPart);
+  CHECK(std::isfinite(r.part.centroid.x));
+  CHECK(std::isfinite(r.part.centroid.y));
+}
