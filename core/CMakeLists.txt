@@ -13,6 +13,7 @@ set(QUADGRASP_CORE_SOURCES
   src/finger_collision.cpp
   src/grasp_cost.cpp
   src/plan_preparation.cpp
+  src/candidate_store.cpp
   src/candidate_evaluation.cpp
   src/planner.cpp
   src/exhaustive_planner.cpp

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "plan_outcome.hpp"
+#include "quadgrasp/plan_result_fields.hpp"
 
 namespace quadgrasp::cli {
 namespace {
@@ -43,12 +44,11 @@ std::string grasp_json(const Grasp& g, double mm_per_px) {
 }
 
 std::string rejected_json(const Rejections& r) {
-  return "{\"no_opposite\":" + std::to_string(r.no_opposite) +
-         ",\"too_wide\":" + std::to_string(r.too_wide) +
-         ",\"leaves_part\":" + std::to_string(r.leaves_part) +
-         ",\"outside_cone\":" + std::to_string(r.outside_cone) +
-         ",\"over_bound\":" + std::to_string(r.over_bound) +
-         ",\"collision\":" + std::to_string(r.collision) + "}";
+  std::string out = "{";
+  for (const RejectionField& field : kRejectionFields)
+    out += std::string(out.size() > 1 ? "," : "") + "\"" + field.key +
+           "\":" + std::to_string(r.*field.count);
+  return out + "}";
 }
 
 std::string part_json(const PartSummary& p) {

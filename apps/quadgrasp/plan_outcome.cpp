@@ -29,7 +29,8 @@ PlanOutcome outcome_of(const PlanRecord& record) {
     case Status::Ok: return {"ok", detail, kExitGrasp};
     case Status::NoGrasp:
     case Status::PoolFull:
-    case Status::BudgetSpent: return {"no_grasp", detail, kExitNoGrasp};
+    case Status::BudgetSpent:
+    case Status::CandidatesDropped: return {"no_grasp", detail, kExitNoGrasp};
     case Status::NoPart: return {"no_part", detail, kExitNoGrasp};
     case Status::PartClipped: return {"clipped", detail, kExitNoGrasp};
     case Status::FrameTooLarge:

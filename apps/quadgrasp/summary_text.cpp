@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "plan_outcome.hpp"
+#include "quadgrasp/plan_result_fields.hpp"
 
 namespace quadgrasp::cli {
 namespace {
@@ -50,12 +51,12 @@ std::string plan_summary(const PlanRecord& record, double mm_per_px) {
                   r.part.area_px, r.part.centroid.x, r.part.centroid.y, r.part.threshold,
                   r.part.part_darker ? "darker" : "brighter", r.part.parts_in_view);
   }
-  const Rejections& x = r.rejected;
-  out += format("search  %d level%s, %u candidates; rejected: %u no opposite, %u too wide, "
-                "%u leave the part, %u outside the cone, %u over the bound, %u collide%s\n",
-                r.level, r.level == 1 ? "" : "s", r.candidates, x.no_opposite, x.too_wide,
-                x.leaves_part, x.outside_cone, x.over_bound, x.collision,
-                r.truncated ? " (capacity reached: some candidates not examined)" : "");
+  out += format("search  %d level%s, %u candidates; rejected:", r.level,
+                r.level == 1 ? "" : "s", r.candidates);
+  for (const RejectionField& field : kRejectionFields)
+    out += format("%s %u %s", &field == kRejectionFields ? "" : ",", r.rejected.*field.count,
+                  field.phrase);
+  out += r.truncated ? " (capacity reached: some candidates not examined)\n" : "\n";
   out += format("time    %.0f us\n", record.time_us);
   return out;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "candidate_store.hpp"
 #include "quadgrasp/deterministic_math.hpp"
 #include "quadgrasp/finger_collision.hpp"
 #include "quadgrasp/grasp_cost.hpp"
@@ -14,17 +15,6 @@ namespace {
 // Alternatives closer than this to a chosen grasp, in both place and angle, are the same grasp
 // sampled twice and are skipped.
 constexpr float kDistinctAngleDeg = 15.0f;
-
-// Cost first, in steps of 0.01; within a step the narrower grasp first (a shorter lever and
-// less jaw travel: the paper's cost is silent on width, so a square's two axes would tie).
-bool cheaper(const Candidate& a, const Candidate& b) {
-  const float step_a = std::floor(a.cost * 100.0f), step_b = std::floor(b.cost * 100.0f);
-  if (step_a != step_b) return step_a < step_b;
-  if (a.contacts.width != b.contacts.width) return a.contacts.width < b.contacts.width;
-  if (a.cost != b.cost) return a.cost < b.cost;
-  if (a.contacts.p1.y != b.contacts.p1.y) return a.contacts.p1.y < b.contacts.p1.y;
-  return a.contacts.p1.x < b.contacts.p1.x;
-}
 
 Grasp to_grasp(const Candidate& c, int level) {
   Grasp g;
@@ -49,7 +39,8 @@ CandidateEvaluation::CandidateEvaluation(const PlannerConfig& config, Workspace&
       workspace_(workspace),
       result_(result),
       cone_rad_(friction_cone_rad(config)),
-      cone_limit_rad_(cone_rad_ - config.cone_margin_deg * static_cast<float>(kPi / 180.0)) {}
+      cone_limit_rad_(cone_rad_ - config.cone_margin_deg * static_cast<float>(kPi / 180.0)),
+      opening_limit_px_(grasp_opening_limit_px(config.gripper)) {}
 
 void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, float spread_rad,
                                    LevelStats& stats) {
@@ -57,7 +48,8 @@ void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, float spr
   ++result_.candidates;
   Rejections& rejected = result_.rejected;
   ContactPair contacts;
-  switch (find_opposite_contact(workspace_.boundary_image(), first_contact, config_.gripper.max_opening_px, contacts)) {
+  switch (find_opposite_contact(workspace_.boundary_image(), first_contact, opening_limit_px_,
+                                contacts)) {
     case ContactSearch::Found: break;
     case ContactSearch::NoNormal: ++rejected.no_normal; return;
     case ContactSearch::NoOpposite: ++rejected.no_opposite; return;
@@ -78,11 +70,11 @@ void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, float spr
     return;
   }
   ++stats.acceptable;
-  if (workspace_.candidate_count >= kMaxCandidatesPerLevel) {
+  if (!store_candidate(workspace_.candidates, workspace_.candidate_count,
+                       kMaxCandidatesPerLevel, c)) {
+    dropped_candidates_ = true;
     result_.truncated = true;
-    return;
   }
-  workspace_.candidates[workspace_.candidate_count++] = c;
 }
 
 float CandidateEvaluation::worst_cone_angle(const ContactPair& c) const {
@@ -99,7 +91,7 @@ bool CandidateEvaluation::tilt_axis(ContactPair& contacts) const {
   if (angle_between(bisector, contacts.normal1) > cone_limit_rad_) return false;
   ContactPair tilted = contacts;
   if (march_to_opposite(workspace_.boundary_image(), contacts.p1, bisector,
-                        config_.gripper.max_opening_px, tilted) != ContactSearch::Found)
+                        opening_limit_px_, tilted) != ContactSearch::Found)
     return false;
   contacts = tilted;
   return true;
@@ -127,7 +119,9 @@ bool CandidateEvaluation::select(int level, float best_cost) {
   const ImageView mask = workspace_.part_mask();
   int chosen = 0;
   for (Candidate* c = first; c != last && chosen <= config_.alternatives; ++c) {
-    if (chosen == 0 && c->cost >= best_cost) break;  // an earlier level did better
+    // An earlier level did better. Not a break: the order is by 0.01 steps, then width, so a
+    // cheaper candidate may still follow.
+    if (chosen == 0 && c->cost >= best_cost) continue;
     if (!distinct_from_chosen(c->contacts, chosen)) continue;
     if (fingers_collide(mask, c->contacts, config_)) {
       ++result_.rejected.collision;

@@ -22,6 +22,10 @@ class CandidateEvaluation {
   // Returns true when a grasp was chosen. Clears the stored candidates.
   bool select(int level, float best_cost);
 
+  // True once a full store had to drop a candidate: a plan without a grasp then did not
+  // examine all the work it found, and must not say NoGrasp.
+  bool dropped_candidates() const { return dropped_candidates_; }
+
  private:
   float worst_cone_angle(const ContactPair& contacts) const;
   bool tilt_axis(ContactPair& contacts) const;
@@ -32,6 +36,8 @@ class CandidateEvaluation {
   PlanResult& result_;
   float cone_rad_;
   float cone_limit_rad_;
+  float opening_limit_px_;
+  bool dropped_candidates_ = false;
 };
 
 }  // namespace quadgrasp

@@ -40,7 +40,9 @@ Status plan_exhaustive(const ImageView& image, const PlannerConfig& config, Work
   }
   result.level = 1;
   const bool found = evaluation.select(1, 3.0e38f);
-  result.status = found ? Status::Ok : Status::NoGrasp;
+  result.status = found                             ? Status::Ok
+                  : evaluation.dropped_candidates() ? Status::CandidatesDropped
+                                                    : Status::NoGrasp;
   return result.status;
 }
 

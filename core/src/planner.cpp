@@ -21,7 +21,7 @@ bool evaluate_level(Workspace& ws, std::uint32_t begin, std::uint32_t end,
   for (std::uint32_t n = begin; n < end; ++n) {
     const QuadWindow& window = ws.windows.nodes[n];
     const float spread = window_orientation_spread(ws.boundary, window);
-    const int count = midline_contacts(ws.boundary, window, contacts, kContactsPerWindow);
+    const int count = midline_contacts(ws.boundary, window, contacts);
     for (int i = 0; i < count; ++i) {
       // Small windows' midlines meet pixels their parents' already sampled: try each once.
       BoundaryPixel& contact = ws.boundary.pixels[contacts[i]];
@@ -63,10 +63,11 @@ Status plan(const ImageView& image, const PlannerConfig& config, Workspace& ws,
     if (pool_full || budget_spent) result.truncated = true;
     if ((found && config.early_stopping) || pool_full || budget_spent) break;
   }
-  result.status = found          ? Status::Ok
-                  : budget_spent ? Status::BudgetSpent
-                  : pool_full    ? Status::PoolFull
-                                 : Status::NoGrasp;
+  result.status = found                            ? Status::Ok
+                  : budget_spent                   ? Status::BudgetSpent
+                  : pool_full                      ? Status::PoolFull
+                  : evaluation.dropped_candidates() ? Status::CandidatesDropped
+                                                   : Status::NoGrasp;
   return result.status;
 }
 

@@ -13,6 +13,7 @@ Status validate(const PlannerConfig& c) {
   const CostWeights& w = c.weights;
   const bool ok = finite_positive(g.max_opening_px) && finite_positive(g.finger_width_px) &&
                   finite_positive(g.finger_depth_px) && finite_non_negative(g.clearance_px) &&
+                  grasp_opening_limit_px(g) > 0.0f &&
                   finite_non_negative(w.curvature) && finite_non_negative(w.parallelism) &&
                   finite_non_negative(w.center_distance) &&
                   (w.curvature + w.parallelism + w.center_distance) > 0.0f &&

@@ -22,17 +22,21 @@ struct MidlineHit {
   bool operator<(const MidlineHit& other) const { return along < other.along; }
 };
 
-// Sorts the hits of one midline and writes the middle pixel of each run of adjacent hits.
-int hits_to_contacts(MidlineHit* hits, int count, std::uint32_t* out, int capacity,
-                     int written) {
+// Sorts the hits of one midline and appends the middle pixel of each run of adjacent hits to
+// `out`. Only the pixel at `crossing` along this midline can lie on the other midline too;
+// it is not listed again if it is among out[0, written).
+int hits_to_contacts(MidlineHit* hits, int count, std::uint32_t* out, int written,
+                     int crossing) {
   std::sort(hits, hits + count);
+  const int listed_before = written;
   int run_start = 0;
-  for (int i = 1; i <= count && written < capacity; ++i) {
+  for (int i = 1; i <= count; ++i) {
     if (i < count && hits[i].along <= hits[i - 1].along + 1) continue;
-    const std::uint32_t middle = hits[(run_start + i - 1) / 2].index;
-    bool listed = false;  // the pixel where both midlines cross is one contact
-    for (int k = 0; k < written; ++k) listed |= out[k] == middle;
-    if (!listed) out[written++] = middle;
+    const MidlineHit& middle = hits[(run_start + i - 1) / 2];
+    bool listed = false;
+    if (middle.along == crossing)
+      for (int k = 0; k < listed_before; ++k) listed |= out[k] == middle.index;
+    if (!listed) out[written++] = middle.index;
     run_start = i;
   }
   return written;
@@ -76,7 +80,7 @@ bool quadtree_expand(NodePool& pool, BoundaryList& boundary, std::uint32_t level
 }
 
 int midline_contacts(const BoundaryList& boundary, const QuadWindow& window,
-                     std::uint32_t* out, int capacity) {
+                     std::uint32_t* out) {
   const int x_mid = window.x0 + (window.x1 - window.x0) / 2;
   const int y_mid = window.y0 + (window.y1 - window.y0) / 2;
   MidlineHit on_vertical[kMaxHeight];
@@ -87,8 +91,8 @@ int midline_contacts(const BoundaryList& boundary, const QuadWindow& window,
     if (p.x == x_mid) on_vertical[vertical_count++] = {p.y, k};
     if (p.y == y_mid) on_horizontal[horizontal_count++] = {p.x, k};
   }
-  const int written = hits_to_contacts(on_vertical, vertical_count, out, capacity, 0);
-  return hits_to_contacts(on_horizontal, horizontal_count, out, capacity, written);
+  const int written = hits_to_contacts(on_vertical, vertical_count, out, 0, -1);
+  return hits_to_contacts(on_horizontal, horizontal_count, out, written, x_mid);
 }
 
 }  // namespace quadgrasp

@@ -255,6 +255,7 @@ void rasterise(const ImageView& image, RunTable& filled, const std::uint32_t* ar
     }
   }
   part.area_px = total;
+  if (total == 0) return;  // no part: the centroid stays (0, 0), never 0/0
   part.centroid = {static_cast<float>(double(sum_x2) / (2.0 * double(total))),
                    static_cast<float>(double(sum_y) / double(total))};
 }

@@ -13,6 +13,7 @@ const char* status_name(Status status) {
     case Status::FrameTooLarge: return "frame_too_large";
     case Status::InvalidImage: return "invalid_image";
     case Status::InvalidConfig: return "invalid_config";
+    case Status::CandidatesDropped: return "candidates_dropped";
   }
   return "unknown";
 }
@@ -28,6 +29,8 @@ const char* status_message(Status status) {
     case Status::FrameTooLarge: return "the frame exceeds the compile-time frame capacity";
     case Status::InvalidImage: return "the image view is empty, null or has a short stride";
     case Status::InvalidConfig: return "a planner setting is out of its valid range";
+    case Status::CandidatesDropped:
+      return "the candidate store filled and no grasp was found among the candidates it kept";
   }
   return "unknown status";
 }

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "quadgrasp/plan_result_fields.hpp"
 #include "quadgrasp/status.hpp"
 
 namespace quadgrasp::cortex_m7 {
@@ -161,12 +162,7 @@ void write_levels(TextWriter& out, const PlanResult& result) {
 
 void write_rejections(TextWriter& out, const Rejections& rejected) {
   out.text("rejected");
-  field(out, "no_opposite", rejected.no_opposite);
-  field(out, "too_wide", rejected.too_wide);
-  field(out, "leaves_part", rejected.leaves_part);
-  field(out, "outside_cone", rejected.outside_cone);
-  field(out, "over_bound", rejected.over_bound);
-  field(out, "collision", rejected.collision);
+  for (const RejectionField& f : kRejectionFields) field(out, f.key, rejected.*f.count);
   out.character('\n');
 }
 

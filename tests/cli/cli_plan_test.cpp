@@ -7,6 +7,7 @@
 #include <set>
 
 #include "cli_run.hpp"
+#include "quadgrasp/plan_result_fields.hpp"
 #include "quadgrasp/host/pgm_reader.hpp"
 
 using namespace quadgrasp::test;
@@ -256,4 +257,36 @@ TEST_CASE("no grasp and a clipped part are exit 1 with the status that says why"
   CHECK(panel.status == 1);
   CHECK(parse_json(panel.out)["status"].text == "clipped");
   CHECK(parse_json(panel.out)["grasp"].is_null());
+}
+
+TEST_CASE("every rejection count is in the JSON and the summary, no_normal included",
+          "[cli][plan]") {
+  ScratchDir dir;
+  const std::string image = data("images/opencv/pic1-c01.pgm");
+  const Json j = parse_json(run_cli({"plan", image, "--json"}, dir).out);
+  const std::string text = run_cli({"plan", image}, dir).out;
+  CHECK(j["rejected"].has("no_normal"));
+  CHECK(j["rejected"].fields.size() == std::size(kRejectionFields));
+  for (const RejectionField& field : kRejectionFields) {
+    INFO(field.key);
+    REQUIRE(j["rejected"].has(field.key));
+    const std::string counted =
+        std::to_string(std::lround(j["rejected"][field.key].number)) + " " + field.phrase;
+    CHECK(text.find(counted) != std::string::npos);
+  }
+}
+
+TEST_CASE("a frame without a part prints no NaN", "[cli][plan]") {
+  ScratchDir dir;
+  const std::string image = dir.file("black.pgm");
+  write_bytes(image, "P5\n32 24\n255\n" + std::string(32 * 24, '\0'));
+  const CliRun json = run_cli({"plan", image, "--json"}, dir);
+  const CliRun text = run_cli({"plan", image}, dir);
+  CHECK(json.status == 1);
+  CHECK(parse_json(json.out)["status"].text == "no_part");
+  for (const std::string& out : {json.out, text.out}) {
+    INFO(out);
+    CHECK(out.find("nan") == std::string::npos);
+    CHECK(out.find("null,") == std::string::npos);
+  }
 }

@@ -16,6 +16,7 @@
 
 #include "determinism_cases.hpp"
 #include "plan_record.hpp"
+#include "quadgrasp/plan_result_fields.hpp"
 
 using namespace quadgrasp::determinism;
 
@@ -177,4 +178,20 @@ TEST_CASE("determinism: the record's hex floats are printf's %a", "[determinism]
     }
   }
   CHECK(mismatches == 0);
+}
+
+TEST_CASE("determinism: the record carries every rejection count, no_normal included",
+          "[determinism]") {
+  quadgrasp::PlanResult result;
+  std::uint32_t value = 101;
+  for (const quadgrasp::RejectionField& field : quadgrasp::kRejectionFields)
+    result.rejected.*field.count = value++;
+  const std::string record = record_plan("image", "configuration", result);
+  value = 101;
+  for (const quadgrasp::RejectionField& field : quadgrasp::kRejectionFields) {
+    INFO(field.key);
+    CHECK(record.find(std::string(" ") + field.key + "=" + std::to_string(value++)) !=
+          std::string::npos);
+  }
+  CHECK(record.find(" no_normal=101") != std::string::npos);
 }

@@ -35,6 +35,12 @@ struct GripperModel {
   float clearance_px = 2.0f;      // extra opening beyond each contact while approaching
 };
 
+// The widest grasp the gripper can take: it opens `clearance` beyond each contact before it
+// closes, so a grasp must fit with both clearances inside the maximum opening.
+inline float grasp_opening_limit_px(const GripperModel& gripper) {
+  return gripper.max_opening_px - 2.0f * gripper.clearance_px;
+}
+
 // Weights of the paper's cost c = a*sigma_theta + b*|theta1-theta2| + c*d_cm over features
 // that are each normalised so that 1.0 is a marginally stable grasp (docs/algorithm.md).
 struct CostWeights {
@@ -62,7 +68,7 @@ struct PlannerConfig {
 };
 
 // Status::Ok, or Status::InvalidConfig when a value is out of range (negative sizes, weights,
-// a bound <= 0, max_level outside 1..kMaxLevels, ...).
+// a bound <= 0, max_level outside 1..kMaxLevels, an opening not wider than both clearances...).
 Status validate(const PlannerConfig& config);
 
 }  // namespace quadgrasp

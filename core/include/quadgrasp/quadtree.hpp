@@ -33,8 +33,9 @@ bool quadtree_expand(NodePool& pool, BoundaryList& boundary, std::uint32_t level
 // Candidate first contacts of a window: where its vertical midline (x = centre column) and
 // horizontal midline (y = centre row) cross the boundary, one pixel per crossing (the middle
 // of a run of boundary pixels along the midline). Writes their indices into the boundary list
-// to `out` and returns how many; a pixel on both midlines is listed once.
+// to `out`, which must hold kContactsPerWindow (search_limits.hpp): every crossing fits, none
+// is dropped. Returns how many; a pixel on both midlines is listed once.
 int midline_contacts(const BoundaryList& boundary, const QuadWindow& window,
-                     std::uint32_t* out, int capacity);
+                     std::uint32_t* out);
 
 }  // namespace quadgrasp

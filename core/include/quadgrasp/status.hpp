@@ -13,6 +13,8 @@ enum class Status : unsigned char {
   FrameTooLarge,   // the frame exceeds the compile-time capacity (config.hpp)
   InvalidImage,    // null data, zero size, or a stride shorter than the width
   InvalidConfig,   // a PlannerConfig value out of its documented range
+  CandidatesDropped,  // a level had more acceptable candidates than the store holds (the
+                      // costliest were dropped) and no grasp was found among those kept
 };
 
 // A stable lower_snake_case name ("ok", "no_grasp", ...), for logs and JSON.
