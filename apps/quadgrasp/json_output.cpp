@@ -39,6 +39,7 @@ std::string grasp_json(const Grasp& g, double mm_per_px) {
   out += ",\"cost\":" + number(g.cost, 4) + ",\"curvature\":" + number(g.curvature, 4) +
          ",\"parallelism\":" + number(g.parallelism, 4) +
          ",\"center_distance\":" + number(g.center_distance, 4) +
+         ",\"finger_offset_px\":" + number(g.finger_offset_px, 3) +
          ",\"level\":" + std::to_string(g.level) + "}";
   return out;
 }

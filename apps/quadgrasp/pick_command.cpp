@@ -91,9 +91,12 @@ bool parse(const std::vector<std::string>& words, PickCommand& command) {
 }
 
 void print_pose(const Grasp& g, double mm_per_px, const PickJob& job) {
+  const Point2f centre = g.center + finger_shift(g);  // where the gripper's centre line runs
   std::printf("grasp pose  centre (%.2f, %.2f) px = (%.3f, %.3f) mm, axis %.1f deg\n",
-              g.center.x, g.center.y, g.center.x * mm_per_px, g.center.y * mm_per_px,
-              g.angle_deg);
+              centre.x, centre.y, centre.x * mm_per_px, centre.y * mm_per_px, g.angle_deg);
+  if (g.finger_offset_px != 0.0f)
+    std::printf("            pads off-centre by %.2f px = %.3f mm\n", g.finger_offset_px,
+                g.finger_offset_px * mm_per_px);
   std::printf("            width %.2f px = %.3f mm, open to %.3f mm before closing\n",
               g.width_px, g.width_px * mm_per_px, job.approach_width_mm);
 }

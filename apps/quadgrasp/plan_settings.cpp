@@ -166,6 +166,10 @@ PlanSettings PlanSettingsBuilder::resolve() const {
   g.finger_width_px = to_pixels(lengths.finger_width, g.finger_width_px, scale);
   g.finger_depth_px = to_pixels(lengths.finger_depth, g.finger_depth_px, scale);
   g.clearance_px = to_pixels(lengths.clearance, g.clearance_px, scale);
+  if (grasp_opening_limit_px(g) <= 0.0f)
+    throw CliError("--max-opening: " + std::to_string(g.max_opening_px) +
+                   " px leaves no opening beyond twice the clearance (" +
+                   std::to_string(g.clearance_px) + " px each side)");
   if (validate(settings.config) != Status::Ok)
     throw CliError(std::string("the planner settings are invalid: ") +
                    status_message(validate(settings.config)));

@@ -25,7 +25,9 @@ std::string grasp_lines(const Grasp& g, double mm_per_px) {
                            g.p1.x, g.p1.y, g.p2.x, g.p2.y, g.center.x, g.center.y);
   out += format("        width %.2f px", g.width_px);
   if (mm_per_px > 0.0) out += format(" (%.2f mm)", g.width_px * mm_per_px);
-  out += format("  angle %.1f deg  level %d\n", g.angle_deg, g.level);
+  out += format("  angle %.1f deg  level %d", g.angle_deg, g.level);
+  if (g.finger_offset_px != 0.0f) out += format("  pads off-centre %.2f px", g.finger_offset_px);
+  out += "\n";
   out += format("        cost %.3f = curvature %.3f, parallelism %.3f, centre distance %.3f\n",
                 g.cost, g.curvature, g.parallelism, g.center_distance);
   return out;

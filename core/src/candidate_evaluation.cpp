@@ -8,6 +8,7 @@
 #include "quadgrasp/finger_collision.hpp"
 #include "quadgrasp/grasp_cost.hpp"
 #include "quadgrasp/opposite_contact_search.hpp"
+#include "quadgrasp/orientation_spread.hpp"
 
 namespace quadgrasp {
 namespace {
@@ -16,7 +17,7 @@ namespace {
 // sampled twice and are skipped.
 constexpr float kDistinctAngleDeg = 15.0f;
 
-Grasp to_grasp(const Candidate& c, int level) {
+Grasp to_grasp(const Candidate& c, int level, float finger_offset_px) {
   Grasp g;
   g.p1 = c.contacts.p1;
   g.p2 = c.contacts.p2;
@@ -28,6 +29,7 @@ Grasp to_grasp(const Candidate& c, int level) {
   g.parallelism = c.parallelism;
   g.center_distance = c.center_distance;
   g.level = level;
+  g.finger_offset_px = finger_offset_px;
   return g;
 }
 
@@ -40,10 +42,10 @@ CandidateEvaluation::CandidateEvaluation(const PlannerConfig& config, Workspace&
       result_(result),
       cone_rad_(friction_cone_rad(config)),
       cone_limit_rad_(cone_rad_ - config.cone_margin_deg * static_cast<float>(kPi / 180.0)),
-      opening_limit_px_(grasp_opening_limit_px(config.gripper)) {}
+      opening_limit_px_(grasp_opening_limit_px(config.gripper)),
+      curvature_radius_px_(curvature_radius_px(config.gripper.finger_width_px)) {}
 
-void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, float spread_rad,
-                                   LevelStats& stats) {
+void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, LevelStats& stats) {
   ++stats.candidates;
   ++result_.candidates;
   Rejections& rejected = result_.rejected;
@@ -62,7 +64,7 @@ void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, float spr
     ++rejected.outside_cone;
     return;
   }
-  Candidate c{contacts, 0, spread_rad / cone_rad_, worst / cone_rad_,
+  Candidate c{contacts, 0, contact_curvature(contacts) / cone_rad_, worst / cone_rad_,
               center_distance_feature(contacts.p1, contacts.axis, result_.part)};
   c.cost = weighted_cost({c.curvature, c.parallelism, c.center_distance}, config_.weights);
   if (c.cost > config_.acceptance_bound) {
@@ -75,6 +77,17 @@ void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, float spr
     dropped_candidates_ = true;
     result_.truncated = true;
   }
+}
+
+// The paper's curvature carries both contacts: the grasp is as steady as its less steady
+// contact, so the larger of the two local spreads counts.
+float CandidateEvaluation::contact_curvature(const ContactPair& c) const {
+  const ImageView boundary_image = workspace_.boundary_image();
+  const auto spread_at = [&](Point2f p) {
+    return local_orientation_spread(boundary_image, static_cast<int>(std::lround(p.x)),
+                                    static_cast<int>(std::lround(p.y)), curvature_radius_px_);
+  };
+  return std::max(spread_at(c.p1), spread_at(c.p2));
 }
 
 float CandidateEvaluation::worst_cone_angle(const ContactPair& c) const {
@@ -123,7 +136,8 @@ bool CandidateEvaluation::select(int level, float best_cost) {
     // cheaper candidate may still follow.
     if (chosen == 0 && c->cost >= best_cost) continue;
     if (!distinct_from_chosen(c->contacts, chosen)) continue;
-    if (fingers_collide(mask, c->contacts, config_)) {
+    float offset = 0.0f;
+    if (!free_finger_offset(mask, c->contacts, config_, offset)) {
       ++result_.rejected.collision;
       continue;
     }
@@ -134,10 +148,10 @@ bool CandidateEvaluation::select(int level, float best_cost) {
       continue;
     }
     if (chosen == 0) {
-      result_.grasp = to_grasp(*c, level);
+      result_.grasp = to_grasp(*c, level, offset);
       result_.alternative_count = 0;
     } else {
-      result_.alternatives[result_.alternative_count++] = to_grasp(*c, level);
+      result_.alternatives[result_.alternative_count++] = to_grasp(*c, level, offset);
     }
     ++chosen;
   }

@@ -12,10 +12,10 @@ class CandidateEvaluation {
  public:
   CandidateEvaluation(const PlannerConfig& config, Workspace& workspace, PlanResult& result);
 
-  // Opposite contact, width, friction cone and cost; an acceptable candidate is stored in the
-  // workspace for selection, the others are counted by reason. `spread_rad` is the axial
-  // deviation of the window the contact was sampled in.
-  void evaluate(const BoundaryPixel& first_contact, float spread_rad, LevelStats& stats);
+  // Opposite contact, width, friction cone and cost (curvature in a window centred on each
+  // contact); an acceptable candidate is stored in the workspace for selection, the others
+  // are counted by reason.
+  void evaluate(const BoundaryPixel& first_contact, LevelStats& stats);
 
   // Collision-checks the stored candidates cheapest first; the first free one becomes
   // result.grasp (if it beats `best_cost`), the next distinct free ones the alternatives.
@@ -27,6 +27,7 @@ class CandidateEvaluation {
   bool dropped_candidates() const { return dropped_candidates_; }
 
  private:
+  float contact_curvature(const ContactPair& contacts) const;
   float worst_cone_angle(const ContactPair& contacts) const;
   bool tilt_axis(ContactPair& contacts) const;
   bool distinct_from_chosen(const ContactPair& contacts, int chosen) const;
@@ -37,6 +38,7 @@ class CandidateEvaluation {
   float cone_rad_;
   float cone_limit_rad_;
   float opening_limit_px_;
+  int curvature_radius_px_;
   bool dropped_candidates_ = false;
 };
 

@@ -45,13 +45,13 @@ int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
 
 }  // namespace
 
-int finger_hits(const ImageView& mask, Point2f contact, Point2f outward,
+int finger_hits(const ImageView& mask, Point2f contact, Point2f outward, Point2f shift,
                 const PlannerConfig& config, int stop_after) {
   const GripperModel& g = config.gripper;
   const float near = config.contact_band_px - kFingerMarginPx;
   const float far = g.finger_depth_px + g.clearance_px + kFingerMarginPx;
   const Point2f sideways{-outward.y, outward.x};
-  const Point2f centre = contact + (0.5f * (near + far)) * outward;
+  const Point2f centre = contact + shift + (0.5f * (near + far)) * outward;
   const Slab along{outward, dot(centre, outward), 0.5f * (far - near)};
   const Slab across{sideways, dot(centre, sideways), 0.5f * g.finger_width_px + kFingerMarginPx};
   const float reach = 0.5f * (far - near) * std::fabs(outward.y) +
@@ -77,10 +77,26 @@ int allowed_finger_hits(const PlannerConfig& config) {
   return area > 0.0f ? static_cast<int>(config.collision_tolerance * area) : 0;
 }
 
-bool fingers_collide(const ImageView& mask, const ContactPair& c, const PlannerConfig& config) {
+bool fingers_collide(const ImageView& mask, const ContactPair& c, const PlannerConfig& config,
+                     float offset_px) {
   const int allowed = allowed_finger_hits(config);
-  return finger_hits(mask, c.p1, -1.0f * c.axis, config, allowed) > allowed ||
-         finger_hits(mask, c.p2, c.axis, config, allowed) > allowed;
+  const Point2f shift = offset_px * Point2f{-c.axis.y, c.axis.x};
+  return finger_hits(mask, c.p1, -1.0f * c.axis, shift, config, allowed) > allowed ||
+         finger_hits(mask, c.p2, c.axis, shift, config, allowed) > allowed;
+}
+
+bool free_finger_offset(const ImageView& mask, const ContactPair& c, const PlannerConfig& config,
+                        float& offset_px) {
+  const float reach = config.off_centre_fingers ? max_finger_offset_px(config.gripper) : 0.0f;
+  const int widest = static_cast<int>(std::fmax(std::floor(reach), 0.0f));
+  for (int step = 0; step <= 2 * widest; ++step) {
+    const float offset = static_cast<float>(step % 2 ? (step + 1) / 2 : -(step / 2));
+    if (!fingers_collide(mask, c, config, offset)) {
+      offset_px = offset;
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace quadgrasp

@@ -1,5 +1,6 @@
 #include "quadgrasp/orientation_spread.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "quadgrasp/deterministic_math.hpp"
@@ -23,19 +24,46 @@ struct DoubledAngleTable {
 
 constexpr DoubledAngleTable kDoubled{};
 
+// s = sqrt(2 (1 - R)) / 2 from the sums of cos 2theta and sin 2theta of `count` orientations.
+float deviation_of_sums(float sum_cos, float sum_sin, std::uint32_t count) {
+  if (count == 0) return 0.0f;
+  float resultant = std::sqrt(sum_cos * sum_cos + sum_sin * sum_sin) / static_cast<float>(count);
+  if (resultant > 1.0f) resultant = 1.0f;
+  return 0.5f * std::sqrt(2.0f * (1.0f - resultant));
+}
+
 }  // namespace
 
 float axial_deviation(const BoundaryPixel* pixels, std::uint32_t count) {
-  if (count == 0) return 0.0f;
   float sum_cos = 0, sum_sin = 0;
   for (std::uint32_t i = 0; i < count; ++i) {
     sum_cos += kDoubled.cos2[pixels[i].grey];
     sum_sin += kDoubled.sin2[pixels[i].grey];
   }
-  const float n = static_cast<float>(count);
-  float resultant = std::sqrt(sum_cos * sum_cos + sum_sin * sum_sin) / n;
-  if (resultant > 1.0f) resultant = 1.0f;
-  return 0.5f * std::sqrt(2.0f * (1.0f - resultant));
+  return deviation_of_sums(sum_cos, sum_sin, count);
+}
+
+float local_orientation_spread(const ImageView& boundary_image, int cx, int cy, int radius) {
+  float sum_cos = 0, sum_sin = 0;
+  std::uint32_t count = 0;
+  const int y0 = std::max(cy - radius, 0), y1 = std::min(cy + radius, boundary_image.height - 1);
+  const int x0 = std::max(cx - radius, 0), x1 = std::min(cx + radius, boundary_image.width - 1);
+  for (int y = y0; y <= y1; ++y) {
+    const std::uint8_t* row = boundary_image.row(y);
+    for (int x = x0; x <= x1; ++x) {
+      const std::uint8_t grey = row[x];
+      if (grey == 0 || grey == 255) continue;
+      sum_cos += kDoubled.cos2[grey];
+      sum_sin += kDoubled.sin2[grey];
+      ++count;
+    }
+  }
+  return deviation_of_sums(sum_cos, sum_sin, count);
+}
+
+int curvature_radius_px(float finger_width_px) {
+  const int quarter = static_cast<int>(0.25f * finger_width_px + 0.5f);
+  return std::min(std::max(quarter, 2), kMaxCurvatureRadius);
 }
 
 }  // namespace quadgrasp

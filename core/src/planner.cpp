@@ -5,7 +5,6 @@
 
 #include "candidate_evaluation.hpp"
 #include "plan_preparation.hpp"
-#include "quadgrasp/orientation_spread.hpp"
 #include "quadgrasp/quadtree.hpp"
 #include "quadgrasp/search_limits.hpp"
 
@@ -20,7 +19,6 @@ bool evaluate_level(Workspace& ws, std::uint32_t begin, std::uint32_t end,
   std::uint32_t contacts[kContactsPerWindow];
   for (std::uint32_t n = begin; n < end; ++n) {
     const QuadWindow& window = ws.windows.nodes[n];
-    const float spread = window_orientation_spread(ws.boundary, window);
     const int count = midline_contacts(ws.boundary, window, contacts);
     for (int i = 0; i < count; ++i) {
       // Small windows' midlines meet pixels their parents' already sampled: try each once.
@@ -28,7 +26,7 @@ bool evaluate_level(Workspace& ws, std::uint32_t begin, std::uint32_t end,
       if (contact.sampled) continue;
       if (result.candidates >= budget) return false;
       contact.sampled = true;
-      evaluation.evaluate(contact, spread, stats);
+      evaluation.evaluate(contact, stats);
     }
   }
   return true;

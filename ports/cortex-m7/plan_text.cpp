@@ -126,6 +126,7 @@ void write_grasp(TextWriter& out, const char* label, const Grasp& grasp) {
   float_field(out, "curvature", grasp.curvature);
   float_field(out, "parallelism", grasp.parallelism);
   float_field(out, "center_distance", grasp.center_distance);
+  float_field(out, "finger_offset_px", grasp.finger_offset_px);
   signed_field(out, "level", grasp.level);
   out.character('\n');
 }

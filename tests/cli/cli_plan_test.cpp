@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <regex>
+#include <iterator>
 #include <set>
 
 #include "cli_run.hpp"
@@ -180,7 +181,7 @@ TEST_CASE("options in millimetres convert with --mm-per-px", "[cli][plan]") {
 
 TEST_CASE("the command line overrides the config file", "[cli][plan]") {
   ScratchDir dir;
-  write_bytes(dir.file("tiny.conf"), "# a gripper too small for anything\nmax-opening = 2\n");
+  write_bytes(dir.file("tiny.conf"), "# a gripper too small for anything\nmax-opening = 6\n");
   const std::string image = data("images/mpeg7/bottle-01.pgm");
   const CliRun tiny = run_cli({"plan", image, "--json", "--config", dir.file("tiny.conf")}, dir);
   CHECK(tiny.status == 1);
@@ -266,8 +267,8 @@ TEST_CASE("every rejection count is in the JSON and the summary, no_normal inclu
   const Json j = parse_json(run_cli({"plan", image, "--json"}, dir).out);
   const std::string text = run_cli({"plan", image}, dir).out;
   CHECK(j["rejected"].has("no_normal"));
-  CHECK(j["rejected"].fields.size() == std::size(kRejectionFields));
-  for (const RejectionField& field : kRejectionFields) {
+  CHECK(j["rejected"].fields.size() == std::size(quadgrasp::kRejectionFields));
+  for (const quadgrasp::RejectionField& field : quadgrasp::kRejectionFields) {
     INFO(field.key);
     REQUIRE(j["rejected"].has(field.key));
     const std::string counted =
@@ -287,6 +288,6 @@ TEST_CASE("a frame without a part prints no NaN", "[cli][plan]") {
   for (const std::string& out : {json.out, text.out}) {
     INFO(out);
     CHECK(out.find("nan") == std::string::npos);
-    CHECK(out.find("null,") == std::string::npos);
+    CHECK(out.find("[null") == std::string::npos);
   }
 }

@@ -140,8 +140,14 @@ Verdict judge_grasp(const ImageView& image, const Grasp& grasp, const GripperMod
   const double a2 = std::acos(std::fmax(-1.0, std::fmin(1.0, -n2x * ax - n2y * ay))) * 180 / M_PI;
   std::snprintf(line, sizeof line, "cone angles %.1f/%.1f deg (max %.1f); ", a1, a2, cone);
   if (a1 > cone || a2 > cone) fail();
-  const double f1 = finger_overlap(m, grasp.p1, -ax, -ay, gripper);
-  const double f2 = finger_overlap(m, grasp.p2, ax, ay, gripper);
+  // Off-centre pads: both shifted by S along e = (-ay, ax), the contact kept on the pad.
+  const double S = grasp.finger_offset_px;
+  std::snprintf(line, sizeof line, "finger offset %.2f (max %.2f); ", S,
+                0.5 * gripper.finger_width_px - 1.0);
+  if (std::fabs(S) > 0.5 * gripper.finger_width_px - 1.0 + 1e-6) fail();
+  const Point2f shift{float(-S * ay), float(S * ax)};
+  const double f1 = finger_overlap(m, grasp.p1 + shift, -ax, -ay, gripper);
+  const double f2 = finger_overlap(m, grasp.p2 + shift, ax, ay, gripper);
   std::snprintf(line, sizeof line, "finger overlap %.4f/%.4f; ", f1, f2);
   if (f1 > 0.01 || f2 > 0.01) fail();
   return v;

@@ -2,7 +2,8 @@
 // An independent judge of a returned grasp, written from the acceptance criteria (not from the
 // planner's code): contacts within 2 px of the outline, >= 95% of the segment inside, the axis
 // within atan(mu) of both normals of the outline smoothed over 2 px, each finger rectangle on
-// the part for at most 1% of its area outside a 1.5 px band, the width within the opening.
+// the part for at most 1% of its area outside a 1.5 px band (pads shifted by the grasp's
+// finger_offset_px, at most half the finger width less 1 px), the width within the opening.
 #include <string>
 
 #include "quadgrasp/image_view.hpp"

@@ -7,6 +7,8 @@
 #include "candidate_evaluation.hpp"
 #include "drawn_comb.hpp"
 #include "planning_fixture.hpp"
+#include "quadgrasp/finger_collision.hpp"
+#include "quadgrasp/orientation_spread.hpp"
 #include "quadgrasp/search_limits.hpp"
 
 using namespace quadgrasp;
@@ -106,4 +108,47 @@ TEST_CASE("a frame without a part reports a finite centroid") {
   CHECK(r.status == Status::NoPart);
   CHECK(std::isfinite(r.part.centroid.x));
   CHECK(std::isfinite(r.part.centroid.y));
+}
+
+TEST_CASE("when centred pads collide, both slide along the jaw and the grasp says by how much") {
+  // A 30 px square boxed in: walls left and right stop every horizontal grasp, and blocks
+  // above and below its right half stop centred pads across it; pads slid left are free.
+  Canvas canvas(200, 200);
+  canvas.fill_rectangle(100, 100, 30, 30, 0);
+  canvas.fill_rectangle(72, 100, 6, 80, 0);
+  canvas.fill_rectangle(128, 100, 6, 80, 0);
+  canvas.fill_rectangle(112, 76, 16, 6, 0);
+  canvas.fill_rectangle(112, 124, 16, 6, 0);
+  PlannerConfig config;
+  config.max_level = 1;
+  const PlanResult r = plan_on(canvas, config);
+  REQUIRE(r.status == Status::Ok);
+  const float widest = max_finger_offset_px(config.gripper);
+  CHECK(r.grasp.finger_offset_px != 0.0f);
+  CHECK(std::fabs(r.grasp.finger_offset_px) <= widest);
+  CHECK((r.grasp.center + finger_shift(r.grasp)).x < r.grasp.center.x);  // slid left
+  const Verdict verdict = judge_grasp(canvas.view(), r.grasp, config.gripper);
+  INFO(verdict.failures);
+  CHECK(verdict.valid);
+  Grasp centred = r.grasp;
+  centred.finger_offset_px = 0.0f;
+  CHECK_FALSE(judge_grasp(canvas.view(), centred, config.gripper).valid);
+  config.off_centre_fingers = false;  // the paper's centred pads: nothing at level 1
+  CHECK(plan_on(canvas, config).status != Status::Ok);
+}
+
+TEST_CASE("curvature is scored around each contact: a flat face scores near 0, a corner more") {
+  Canvas canvas(200, 200);
+  canvas.fill_rectangle(100, 100, 80, 40, 0);
+  PlannerConfig config;
+  config.max_level = 1;  // level 1: the whole outline's window, where faces and corners mix
+  const PlanResult r = plan_on(canvas, config);
+  REQUIRE(r.status == Status::Ok);
+  CHECK(r.grasp.curvature < 0.1f);
+  const ImageView boundary = shared_workspace().boundary_image();
+  const int radius = curvature_radius_px(config.gripper.finger_width_px);
+  const float face = local_orientation_spread(boundary, 100, 80, radius);
+  const float corner = local_orientation_spread(boundary, 60, 80, radius);
+  CHECK(face < 0.05f);
+  CHECK(corner > 0.4f);
 }

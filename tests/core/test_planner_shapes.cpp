@@ -115,7 +115,11 @@ TEST_CASE("noisy edges: the noise points are rejected by curvature, the grasp is
   const PlanResult r = plan_on(canvas, config);
   REQUIRE(r.status == Status::Ok);
   require_valid(canvas, r.grasp, config);
-  CHECK(r.rejected.over_bound > 0);
+  // Curvature is scored around the contacts, so the grasp lies on a clean stretch of edge,
+  // and contacts among the bumps (every boundary pixel, in the exhaustive search) cost too much.
+  CHECK(r.grasp.curvature < 0.5f);
+  const PlanResult every = plan_exhaustive_on(canvas, config);
+  CHECK(every.rejected.over_bound > 0);
 }
 
 TEST_CASE("a washer is grasped only from outside, never through its hole") {

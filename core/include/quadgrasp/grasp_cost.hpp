@@ -1,7 +1,7 @@
 #pragma once
 // Stage 5: the paper's cost c = a*sigma_theta + b*|theta1 - theta2| + c*d_cm, each feature
 // normalised so that 1.0 is a marginally stable grasp (docs/algorithm.md):
-//   curvature       = axial deviation of the window's orientations / atan(mu)
+//   curvature       = the larger axial deviation of orientations around a contact / atan(mu)
 //   parallelism     = worst angle between the axis and a contact's normal / atan(mu)
 //   center_distance = distance from the centroid to the grasp line / (sqrt(area) / 2)
 #include "quadgrasp/geometry.hpp"

@@ -1,9 +1,10 @@
 #pragma once
-// The paper's curvature feature: the spread of boundary orientation in a window. Orientations
-// are axial (theta and theta+pi are the same line), so the spread is taken on doubled angles:
-// an edge at theta = 1 degree and one at 179 degrees are the same straight edge, not 178 apart.
+// The paper's curvature feature: the spread of boundary orientation around a contact.
+// Orientations are axial (theta and theta+pi are the same line), so the spread is taken on
+// doubled angles: an edge at theta = 1 degree and one at 179 degrees are the same straight
+// edge, not 178 apart.
 #include "quadgrasp/boundary_image.hpp"
-#include "quadgrasp/quadtree.hpp"
+#include "quadgrasp/image_view.hpp"
 
 namespace quadgrasp {
 
@@ -12,8 +13,15 @@ namespace quadgrasp {
 // uniform spread (a circle) or two perpendicular edges (a corner).
 float axial_deviation(const BoundaryPixel* pixels, std::uint32_t count);
 
-inline float window_orientation_spread(const BoundaryList& boundary, const QuadWindow& window) {
-  return axial_deviation(boundary.pixels + window.begin, window.end - window.begin);
-}
+// The curvature where a finger touches: the axial deviation of the boundary orientations in
+// the square of side 2 * radius + 1 centred on pixel (cx, cy) of the boundary image. Pixels
+// off the frame are skipped.
+float local_orientation_spread(const ImageView& boundary_image, int cx, int cy, int radius);
+
+// The half side of that square for a gripper: a quarter of the finger width (wider squares
+// reach round the corners next to a face; docs/algorithm.md has the measurement), at least
+// 2 px and at most kMaxCurvatureRadius, which bounds its cost.
+constexpr int kMaxCurvatureRadius = 16;
+int curvature_radius_px(float finger_width_px);
 
 }  // namespace quadgrasp

@@ -15,11 +15,23 @@ struct Grasp {
   float angle_deg = 0;     // axis direction in [0, 180), from +x towards +y (y down)
   float width_px = 0;      // |p2 - p1|: the jaw opening at contact
   float cost = 0;          // weighted sum of the three features below
-  float curvature = 0;     // sigma_theta of the window / marginal value
+  float curvature = 0;     // the larger orientation spread around the two contacts / marginal
+  // Both pads shifted by this along e = (-a.y, a.x), a the unit axis p1 -> p2 (0 = centred):
+  // the gripper's centre line runs through center + offset * e.
+  float finger_offset_px = 0;
   float parallelism = 0;   // worst axis-to-normal angle of the two contacts / atan(mu)
   float center_distance = 0;  // centroid-to-axis distance / (sqrt(area) / 2)
   int level = 0;           // quadtree level the first contact was sampled at
 };
+
+// Where the pads sit across the axis: offset * e, e = (-a.y, a.x), a the unit axis p1 -> p2.
+// The gripper's centre line runs through center + finger_shift(g).
+inline Point2f finger_shift(const Grasp& g) {
+  const Point2f d = g.p2 - g.p1;
+  const float norm = length(d);
+  if (!(norm > 1e-6f)) return {};
+  return (g.finger_offset_px / norm) * Point2f{-d.y, d.x};
+}
 
 // Why candidate first contacts did not become grasps. Collision is only checked for the
 // candidates that would otherwise have won, cheapest first (the paper, section III).

@@ -33,9 +33,9 @@ class PlanObserver {
 Status plan(const ImageView& image, const PlannerConfig& config, Workspace& workspace,
             PlanResult& result, PlanObserver* observer = nullptr);
 
-// The reference: every boundary pixel tried as a first contact with the same checks, the
-// global minimum cost returned (curvature over a window of the finest level's size centred on
-// the pixel). Slow by design; the tests' oracle and the benches' yardstick.
+// The reference: every boundary pixel tried as a first contact with the same checks and the
+// same cost, the global minimum returned. Slow by design; the tests' oracle and the benches'
+// yardstick.
 Status plan_exhaustive(const ImageView& image, const PlannerConfig& config,
                        Workspace& workspace, PlanResult& result);
 

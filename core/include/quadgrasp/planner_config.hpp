@@ -60,6 +60,9 @@ struct PlannerConfig {
   float contact_band_px = 1.5f;       // finger band at the contact not checked for collision
   int max_level = 10;                 // deepest quadtree level searched (1 = bounding box)
   bool early_stopping = true;         // stop at the first level with a grasp (the paper)
+  // When centred pads collide, slide both along the jaw (the paper's off-centre grasp,
+  // section III), up to half the finger width less 1 px. False: centred pads only.
+  bool off_centre_fingers = true;
   // The work budget: first contacts one plan may examine. It bounds the worst case (a comb or a
   // noise texture otherwise fills the node pool) far above what real parts need: on the
   // development images no plan that found a grasp examined more than 907.

@@ -72,10 +72,11 @@ void paint_windows(const Workspace& workspace, Canvas& canvas) {
 void paint_grasp(const Grasp& grasp, const GripperModel& gripper, Canvas& canvas, bool faint) {
   const Point2f axis = axis_of(grasp);
   const float opacity = faint ? 0.45f : 1.0f;
+  const Point2f shift = finger_shift(grasp);  // off-centre pads
   Point2f corners[4];
-  finger_corners(grasp.p1, -1.0f * axis, gripper, corners);
+  finger_corners(grasp.p1 + shift, -1.0f * axis, gripper, corners);
   canvas.quad(corners, faint ? kAlternative : kFinger, faint ? 0.15f : 0.35f, opacity);
-  finger_corners(grasp.p2, axis, gripper, corners);
+  finger_corners(grasp.p2 + shift, axis, gripper, corners);
   canvas.quad(corners, faint ? kAlternative : kFinger, faint ? 0.15f : 0.35f, opacity);
   const float reach = gripper.clearance_px + gripper.finger_depth_px;
   canvas.line(grasp.p1 - reach * axis, grasp.p2 + reach * axis, faint ? kAlternative : kAxis,
@@ -84,8 +85,9 @@ void paint_grasp(const Grasp& grasp, const GripperModel& gripper, Canvas& canvas
   canvas.disk(grasp.p2, faint ? 1.5f : 2.5f, faint ? kAlternative : kContact, opacity);
   if (!faint) {
     const Point2f across{-axis.y, axis.x};
-    canvas.line(grasp.center - 3.0f * across, grasp.center + 3.0f * across, kCentre, 1.0f);
-    canvas.line(grasp.center - 3.0f * axis, grasp.center + 3.0f * axis, kCentre, 1.0f);
+    const Point2f centre = grasp.center + shift;
+    canvas.line(centre - 3.0f * across, centre + 3.0f * across, kCentre, 1.0f);
+    canvas.line(centre - 3.0f * axis, centre + 3.0f * axis, kCentre, 1.0f);
   }
 }
 
