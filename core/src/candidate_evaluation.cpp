@@ -130,15 +130,17 @@ bool CandidateEvaluation::select(int level, float best_cost) {
   std::sort(first, last, cheaper);
   workspace_.candidate_count = 0;
   const ImageView mask = workspace_.part_mask();
-  int chosen = 0;
+  int chosen = 0, slid_collisions = 0;
   for (Candidate* c = first; c != last && chosen <= config_.alternatives; ++c) {
     // An earlier level did better. Not a break: the order is by 0.01 steps, then width, so a
     // cheaper candidate may still follow.
     if (chosen == 0 && c->cost >= best_cost) continue;
     if (!distinct_from_chosen(c->contacts, chosen)) continue;
     float offset = 0.0f;
-    if (!free_finger_offset(mask, c->contacts, config_, offset)) {
+    const bool slide = slid_collisions < kSlidCandidatesPerLevel;
+    if (!free_finger_offset(mask, c->contacts, config_, slide, offset)) {
       ++result_.rejected.collision;
+      slid_collisions += slide;
       continue;
     }
     // The march steps half a pixel, so a hair-thin gap could hide between two steps.

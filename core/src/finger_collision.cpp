@@ -86,8 +86,9 @@ bool fingers_collide(const ImageView& mask, const ContactPair& c, const PlannerC
 }
 
 bool free_finger_offset(const ImageView& mask, const ContactPair& c, const PlannerConfig& config,
-                        float& offset_px) {
-  const float reach = config.off_centre_fingers ? max_finger_offset_px(config.gripper) : 0.0f;
+                        bool slide, float& offset_px) {
+  const float reach =
+      slide && config.off_centre_fingers ? max_finger_offset_px(config.gripper) : 0.0f;
   const int widest = static_cast<int>(std::fmax(std::floor(reach), 0.0f));
   for (int step = 0; step <= 2 * widest; ++step) {
     const float offset = static_cast<float>(step % 2 ? (step + 1) / 2 : -(step / 2));

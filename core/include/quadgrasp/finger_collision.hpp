@@ -32,9 +32,15 @@ inline float max_finger_offset_px(const GripperModel& gripper) {
   return 0.5f * gripper.finger_width_px - 1.0f;
 }
 
-// When the centred pads collide, slides both along the jaw in whole pixels, nearest first
-// (0, 1, -1, 2, -2, ...), up to max_finger_offset_px. True with the first free offset.
+// When the centred pads collide and `slide` is set, slides both along the jaw in whole pixels,
+// nearest first (0, 1, -1, 2, -2, ...), up to max_finger_offset_px. True with the first free
+// offset.
 bool free_finger_offset(const ImageView& part_mask, const ContactPair& contacts,
-                        const PlannerConfig& config, float& offset_px);
+                        const PlannerConfig& config, bool slide, float& offset_px);
+
+// Colliding candidates per level whose pads are slid: sliding costs up to W - 1 more checks,
+// and a comb has thousands of colliding candidates, so this bounds the worst case. The
+// cheapest candidates come first, so it is they that get the slides.
+constexpr int kSlidCandidatesPerLevel = 64;
 
 }  // namespace quadgrasp
