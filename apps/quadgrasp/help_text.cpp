@@ -12,6 +12,7 @@ namespace quadgrasp::cli {
   "Planner:\n"                                                                                  \
   "  --threshold V|otsu  fixed grey threshold 0..254, or Otsu's (default otsu)\n"              \
   "  --polarity P        auto (from the frame border), brighter or darker part (default auto)\n" \
+  "  --min-area PX       smallest part in px; smaller specks are ignored (default 10)\n"      \
   "  --bound X           upper bound on an acceptable cost (default 0.7)\n"                    \
   "  --weights a,b,c     cost weights of curvature, parallelism, centre distance\n"            \
   "                      (default 0.35,0.35,0.30)\n"                                           \

@@ -108,6 +108,9 @@ void apply(const Setting& s, PlanSettings& settings, Lengths& lengths) {
     c.acceptance_bound = float(bound);
   } else if (k == "max-level") {
     c.max_level = int(parse_integer(name_of(s), s.value, 1, kMaxLevels));
+  } else if (k == "min-area") {
+    c.segmentation.min_part_area_px =
+        std::uint32_t(parse_integer(name_of(s), s.value, 1, long(kMaxPixels)));
   } else if (k == "alternatives") {
     c.alternatives = int(parse_integer(name_of(s), s.value, 0, kMaxAlternatives));
   } else if (k == "mm-per-px") {
@@ -133,7 +136,8 @@ const std::vector<std::string>& planner_setting_keys() {
   static const std::vector<std::string> keys = {
       "max-opening", "finger-width", "finger-depth", "clearance",    "threshold",
       "polarity",    "bound",        "weights",      "max-level",    "alternatives",
-      "mm-per-px"};
+      "mm-per-px",
+      "min-area"};
   return keys;
 }
 

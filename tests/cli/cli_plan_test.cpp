@@ -291,3 +291,25 @@ TEST_CASE("a frame without a part prints no NaN", "[cli][plan]") {
     CHECK(out.find("[null") == std::string::npos);
   }
 }
+
+TEST_CASE("--min-area sets the smallest part: a larger minimum ignores the smaller parts",
+          "[cli][plan]") {
+  ScratchDir dir;
+  // Two squares, 30 x 30 and 12 x 12, on black.
+  const int w = 120, h = 80;
+  std::string pixels(std::size_t(w) * h, '\0');
+  for (int y = 25; y < 55; ++y)
+    for (int x = 15; x < 45; ++x) pixels[std::size_t(y) * w + x] = '\xff';
+  for (int y = 34; y < 46; ++y)
+    for (int x = 85; x < 97; ++x) pixels[std::size_t(y) * w + x] = '\xff';
+  const std::string image = dir.file("two.pgm");
+  write_bytes(image, "P5\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n" + pixels);
+  const Json both = parse_json(run_cli({"plan", image, "--json"}, dir).out);
+  CHECK(both["part"]["parts_in_view"].number == 2);
+  const Json large = parse_json(run_cli({"plan", image, "--json", "--min-area", "200"}, dir).out);
+  CHECK(large["part"]["parts_in_view"].number == 1);
+  CHECK(large["part"]["area_px"].number == 900);
+  const CliRun bad = run_cli({"plan", image, "--min-area", "0"}, dir);
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("--min-area") != std::string::npos);
+}
