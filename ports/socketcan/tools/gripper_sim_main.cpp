@@ -9,6 +9,7 @@
 #include "quadgrasp/gripper_sim/cia402_gripper_sim.hpp"
 #include "quadgrasp/socketcan/monotonic_clock.hpp"
 #include "quadgrasp/socketcan/socketcan_transport.hpp"
+#include "quadgrasp/version.hpp"
 
 namespace {
 
@@ -18,6 +19,7 @@ void on_signal(int) { g_stop = 1; }
 const char kUsage[] =
     "usage: quadgrasp-gripper-sim --iface IFACE [--node N] [--part-width MM|none] [--start-width MM]\n"
     "                             [--counts-per-mm C] [--boot-fault] [--needs-homing] [--duration-s S]\n"
+    "       quadgrasp-gripper-sim --help | --version\n"
     "  A CiA 402 gripper (0..70 mm stroke) on CAN interface IFACE as node N (default 12).\n"
     "  --part-width MM   a part of this width between the jaws stalls them (default: none)\n"
     "  --needs-homing    the encoder reads 0 until homed (mode 6, any method but 0) at the open end\n"
@@ -46,6 +48,10 @@ int main(int argc, char** argv) {
     const char* arg = argv[i];
     if (!std::strcmp(arg, "--help") || !std::strcmp(arg, "-h")) {
       std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (!std::strcmp(arg, "--version")) {
+      std::printf("quadgrasp-gripper-sim %s\n", quadgrasp::kVersion);
       return 0;
     }
     if (!std::strcmp(arg, "--boot-fault")) {
