@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "plan_outcome.hpp"
+#include "quadgrasp/plan_result_fields.hpp"
 
 namespace quadgrasp::cli {
 namespace {
@@ -38,17 +39,17 @@ std::string grasp_json(const Grasp& g, double mm_per_px) {
   out += ",\"cost\":" + number(g.cost, 4) + ",\"curvature\":" + number(g.curvature, 4) +
          ",\"parallelism\":" + number(g.parallelism, 4) +
          ",\"center_distance\":" + number(g.center_distance, 4) +
+         ",\"finger_offset_px\":" + number(g.finger_offset_px, 3) +
          ",\"level\":" + std::to_string(g.level) + "}";
   return out;
 }
 
 std::string rejected_json(const Rejections& r) {
-  return "{\"no_opposite\":" + std::to_string(r.no_opposite) +
-         ",\"too_wide\":" + std::to_string(r.too_wide) +
-         ",\"leaves_part\":" + std::to_string(r.leaves_part) +
-         ",\"outside_cone\":" + std::to_string(r.outside_cone) +
-         ",\"over_bound\":" + std::to_string(r.over_bound) +
-         ",\"collision\":" + std::to_string(r.collision) + "}";
+  std::string out = "{";
+  for (const RejectionField& field : kRejectionFields)
+    out += std::string(out.size() > 1 ? "," : "") + "\"" + field.key +
+           "\":" + std::to_string(r.*field.count);
+  return out + "}";
 }
 
 std::string part_json(const PartSummary& p) {

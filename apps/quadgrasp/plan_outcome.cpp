@@ -30,7 +30,8 @@ PlanOutcome outcome_of(const PlanRecord& record) {
     case Status::NoGrasp:
     case Status::PoolFull:
     case Status::BudgetSpent:
-    case Status::BoundaryFull: return {"no_grasp", detail, kExitNoGrasp};
+    case Status::BoundaryFull:
+    case Status::CandidatesDropped: return {"no_grasp", detail, kExitNoGrasp};
     case Status::RunsFull: return {"no_part", detail, kExitNoGrasp};
     case Status::NoPart: return {"no_part", detail, kExitNoGrasp};
     case Status::PartClipped: return {"clipped", detail, kExitNoGrasp};

@@ -108,6 +108,9 @@ void apply(const Setting& s, PlanSettings& settings, Lengths& lengths) {
     c.acceptance_bound = float(bound);
   } else if (k == "max-level") {
     c.max_level = int(parse_integer(name_of(s), s.value, 1, kMaxLevels));
+  } else if (k == "min-area") {
+    c.segmentation.min_part_area_px =
+        std::uint32_t(parse_integer(name_of(s), s.value, 1, long(kMaxPixels)));
   } else if (k == "alternatives") {
     c.alternatives = int(parse_integer(name_of(s), s.value, 0, kMaxAlternatives));
   } else if (k == "mm-per-px") {
@@ -133,7 +136,8 @@ const std::vector<std::string>& planner_setting_keys() {
   static const std::vector<std::string> keys = {
       "max-opening", "finger-width", "finger-depth", "clearance",    "threshold",
       "polarity",    "bound",        "weights",      "max-level",    "alternatives",
-      "mm-per-px"};
+      "mm-per-px",
+      "min-area"};
   return keys;
 }
 
@@ -166,6 +170,10 @@ PlanSettings PlanSettingsBuilder::resolve() const {
   g.finger_width_px = to_pixels(lengths.finger_width, g.finger_width_px, scale);
   g.finger_depth_px = to_pixels(lengths.finger_depth, g.finger_depth_px, scale);
   g.clearance_px = to_pixels(lengths.clearance, g.clearance_px, scale);
+  if (grasp_opening_limit_px(g) <= 0.0f)
+    throw CliError("--max-opening: " + std::to_string(g.max_opening_px) +
+                   " px leaves no opening beyond twice the clearance (" +
+                   std::to_string(g.clearance_px) + " px each side)");
   if (validate(settings.config) != Status::Ok)
     throw CliError(std::string("the planner settings are invalid: ") +
                    status_message(validate(settings.config)));
