@@ -138,7 +138,8 @@ bool CandidateEvaluation::select(int level, float best_cost) {
     if (!distinct_from_chosen(c->contacts, chosen)) continue;
     float offset = 0.0f;
     const bool slide = slid_collisions < kSlidCandidatesPerLevel;
-    if (!free_finger_offset(mask, c->contacts, config_, slide, offset)) {
+    if ((slide && collides_at_every_offset(mask, c->contacts, config_)) ||
+        !free_finger_offset(mask, c->contacts, config_, slide, offset)) {
       ++result_.rejected.collision;
       slid_collisions += slide;
       continue;

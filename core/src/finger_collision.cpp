@@ -100,4 +100,22 @@ bool free_finger_offset(const ImageView& mask, const ContactPair& c, const Plann
   return false;
 }
 
+bool collides_at_every_offset(const ImageView& mask, const ContactPair& c,
+                              const PlannerConfig& config) {
+  if (!config.off_centre_fingers) return false;
+  // Far above the rounding of a pad's corners (about 1e-4 px at a 4096 px frame).
+  constexpr float kRoundingMarginPx = 0.05f;
+  const float slide = std::floor(std::fmax(max_finger_offset_px(config.gripper), 0.0f));
+  PlannerConfig shared = config;
+  shared.gripper.finger_width_px = config.gripper.finger_width_px - 2.0f * slide -
+                                   2.0f * kRoundingMarginPx;
+  shared.gripper.finger_depth_px = config.gripper.finger_depth_px - 2.0f * kRoundingMarginPx;
+  shared.contact_band_px = config.contact_band_px + kRoundingMarginPx;
+  if (shared.gripper.finger_width_px + 2.0f * kFingerMarginPx <= 0.0f) return false;
+  const int allowed = allowed_finger_hits(config);
+  const Point2f centred{0.0f, 0.0f};
+  return finger_hits(mask, c.p1, -1.0f * c.axis, centred, shared, allowed) > allowed ||
+         finger_hits(mask, c.p2, c.axis, centred, shared, allowed) > allowed;
+}
+
 }  // namespace quadgrasp

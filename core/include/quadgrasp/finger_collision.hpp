@@ -38,6 +38,14 @@ inline float max_finger_offset_px(const GripperModel& gripper) {
 bool free_finger_offset(const ImageView& part_mask, const ContactPair& contacts,
                         const PlannerConfig& config, bool slide, float& offset_px);
 
+// True only when every offset free_finger_offset(..., slide = true, ...) would try collides:
+// a part pixel inside the region all slid pads share (the pad narrowed by the slide on each
+// side, shrunk a little more so that rounding cannot put a pixel inside it but outside one of
+// them) lies in every pad. One narrow check instead of up to W - 1 full ones; false says
+// nothing, and the caller slides as before, so no grasp changes.
+bool collides_at_every_offset(const ImageView& part_mask, const ContactPair& contacts,
+                              const PlannerConfig& config);
+
 // Colliding candidates per level whose pads are slid: sliding costs up to W - 1 more checks,
 // and a comb has thousands of colliding candidates, so this bounds the worst case. The
 // cheapest candidates come first, so it is they that get the slides.

@@ -1,0 +1,104 @@
+// The shortcut that rejects a colliding candidate before its pads are slid must never reject
+// one that a slide would free: it is a speed-up only (docs/algorithm.md, finger check).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdint>
+
+#include "drawn_parts.hpp"
+#include "quadgrasp/finger_collision.hpp"
+
+using namespace quadgrasp;
+using namespace quadgrasp::test;
+
+namespace {
+
+ContactPair horizontal_pair(float x1, float x2, float y) {
+  ContactPair c;
+  c.p1 = {x1, y};
+  c.p2 = {x2, y};
+  c.axis = {1.0f, 0.0f};
+  c.normal1 = {1.0f, 0.0f};
+  c.normal2 = {-1.0f, 0.0f};
+  c.width = x2 - x1;
+  return c;
+}
+
+// A part between x = 100 and 140 and an obstacle just outside its left face.
+Canvas part_with_obstacle(float obstacle_y, float obstacle_height) {
+  Canvas canvas(300, 200);
+  canvas.fill_rectangle(120.0f, 100.0f, 40.0f, 120.0f, 0.0f);
+  canvas.fill_rectangle(92.0f, obstacle_y, 6.0f, obstacle_height, 0.0f);
+  return canvas;
+}
+
+}  // namespace
+
+TEST_CASE("an obstacle behind the middle of the pad blocks every offset, and is found at once") {
+  const PlannerConfig config;
+  const Canvas canvas = part_with_obstacle(100.0f, 4.0f);
+  const ContactPair c = horizontal_pair(99.5f, 139.5f, 100.0f);
+  float offset = 99.0f;
+  CHECK(collides_at_every_offset(canvas.view(), c, config));
+  CHECK_FALSE(free_finger_offset(canvas.view(), c, config, true, offset));
+}
+
+TEST_CASE("an obstacle beside the contact line leaves a slide free, and is not taken as blocking") {
+  const PlannerConfig config;
+  const Canvas canvas = part_with_obstacle(92.0f, 4.0f);  // 8 px above the contact line
+  const ContactPair c = horizontal_pair(99.5f, 139.5f, 100.0f);
+  float offset = 0.0f;
+  CHECK(fingers_collide(canvas.view(), c, config, 0.0f));
+  CHECK_FALSE(collides_at_every_offset(canvas.view(), c, config));
+  CHECK(free_finger_offset(canvas.view(), c, config, true, offset));
+  CHECK(offset != 0.0f);
+}
+
+TEST_CASE("without off-centre fingers there is no slide to skip") {
+  PlannerConfig config;
+  config.off_centre_fingers = false;
+  const Canvas canvas = part_with_obstacle(100.0f, 4.0f);
+  CHECK_FALSE(collides_at_every_offset(canvas.view(), horizontal_pair(99.5f, 139.5f, 100.0f),
+                                       config));
+}
+
+TEST_CASE("the shortcut never rejects a candidate that sliding frees, on thousands of rays") {
+  // Teeth, blobs and bars at every angle: pads meet obstacles at every position and rotation.
+  Canvas canvas(400, 300);
+  canvas.fill_circle(200.0f, 150.0f, 60.0f);
+  for (int tooth = 0; tooth < 24; ++tooth) {
+    const float a = static_cast<float>(tooth) * 0.2618f;
+    canvas.fill_rectangle(200.0f + 75.0f * std::cos(a), 150.0f + 75.0f * std::sin(a), 30.0f,
+                          5.0f, a * 57.29578f);
+  }
+  for (int i = 0; i < 40; ++i)
+    canvas.fill_circle(20.0f + 9.3f * i, 20.0f + 6.1f * (i % 7), 2.5f + float(i % 3));
+  PlannerConfig config;
+  std::uint32_t state = 12345u;
+  const auto next = [&state] {
+    state ^= state << 13, state ^= state >> 17, state ^= state << 5;
+    return static_cast<float>(state % 100000u) / 100000.0f;
+  };
+  int blocked = 0, freed_by_slide = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const float angle = 6.2831853f * next();
+    const Point2f axis{std::cos(angle), std::sin(angle)};
+    const Point2f p1{30.0f + 340.0f * next(), 30.0f + 240.0f * next()};
+    ContactPair c = horizontal_pair(0.0f, 1.0f, 0.0f);
+    c.p1 = p1;
+    c.axis = axis;
+    c.width = 10.0f + 90.0f * next();
+    c.p2 = p1 + c.width * axis;
+    float offset = 0.0f;
+    const bool free = free_finger_offset(canvas.view(), c, config, true, offset);
+    const bool shortcut = collides_at_every_offset(canvas.view(), c, config);
+    if (shortcut) {
+      ++blocked;
+      INFO("trial " << trial << " offset " << offset);
+      REQUIRE_FALSE(free);
+    }
+    freed_by_slide += free && offset != 0.0f;
+  }
+  // Both sides of the rule were exercised, so the check above can fail.
+  CHECK(blocked > 1000);
+  CHECK(freed_by_slide > 100);
+}
