@@ -36,7 +36,7 @@ TEST_CASE("pick --sim plans, opens, closes and grips the part", "[cli][pick]") {
   CHECK(r.out.find(gripped) != std::string::npos);
 }
 
-TEST_CASE("pick reports no part, a failed grasp and a refused opening", "[cli][pick]") {
+TEST_CASE("pick reports no part, a failed grasp, and refuses a stroke too short", "[cli][pick]") {
   ScratchDir dir;
   const CliRun nothing = run_cli({"pick", kImage, "--mm-per-px", "0.25", "--sim", "--no-part"}, dir);
   CHECK(nothing.status == 1);
@@ -47,8 +47,9 @@ TEST_CASE("pick reports no part, a failed grasp and a refused opening", "[cli][p
   CHECK(narrow.out.find("result      grasp failed") != std::string::npos);
   const CliRun stroke =
       run_cli({"pick", kImage, "--mm-per-px", "0.25", "--sim", "--stroke", "2"}, dir);
-  CHECK(stroke.status == 3);
-  CHECK(stroke.out.find("result      fault: open refused (invalid_argument)") != std::string::npos);
+  // The simulated stroke is the user's value: too short for the grasp is bad input, not a fault.
+  CHECK(stroke.status == 2);
+  CHECK(stroke.err.find("--stroke: 2 mm is narrower than the opening") != std::string::npos);
 }
 
 TEST_CASE("pick without a scale or a gripper is a usage error; an unreachable CAN gripper is a fault",

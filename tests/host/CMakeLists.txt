@@ -9,6 +9,7 @@ if(TARGET quadgrasp_host)
     overlay_test.cpp
     file_camera_test.cpp
     simulated_gripper_test.cpp
+    output_target_test.cpp
   )
   target_link_libraries(quadgrasp_host_tests PRIVATE quadgrasp_host quadgrasp_test_main)
   target_compile_definitions(quadgrasp_host_tests PRIVATE

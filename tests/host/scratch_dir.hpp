@@ -1,6 +1,8 @@
 #pragma once
 // A fresh folder per test case (tests run in parallel), removed with everything in it.
 #include <dirent.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -51,6 +53,13 @@ inline std::vector<std::string> folder_entries(const std::string& folder) {
   }
   std::sort(names.begin(), names.end());
   return names;
+}
+
+// A character device of the kind of /dev/null (major 1, minor 3) or /dev/full (1, 7) inside
+// the scratch folder: tests of outputs write to these, never to /dev itself, so that a
+// regression cannot replace the machine's own devices. False where devices cannot be made.
+inline bool make_memory_device(const std::string& path, unsigned minor) {
+  return ::mknod(path.c_str(), S_IFCHR | 0666, makedev(1, minor)) == 0;
 }
 
 inline bool tool_exists(const std::string& tool) {
