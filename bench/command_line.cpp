@@ -54,6 +54,15 @@ bool parse_command(const std::string& word, Command& command) {
   return false;
 }
 
+// A frame the linked core cannot hold would only time frame_too_large: refused instead.
+bool fits_capacity(const char* option, int width, int height, std::string& error) {
+  if (width <= kMaxWidth && height <= kMaxHeight) return true;
+  error = std::string(option) + " " + std::to_string(width) + "x" + std::to_string(height) +
+          " exceeds the frame capacity " + std::to_string(kMaxWidth) + "x" +
+          std::to_string(kMaxHeight) + " (build with -DQUADGRASP_MAX_FRAME=WxH)";
+  return false;
+}
+
 // One "--name value" option; false with `error` set when it is unknown or its value is bad.
 bool apply_option(const std::string& name, const std::string& value, BenchOptions& o,
                   std::string& error) {
@@ -75,6 +84,12 @@ bool apply_option(const std::string& name, const std::string& value, BenchOption
     ok = parse_size(value, o.worst_width, o.worst_height);
   else if (name == "--frame")
     ok = parse_size(value, o.plan_frame_width, o.plan_frame_height);
+  if (ok && (name == "--size" || name == "--frame")) {
+    const bool plan_frame = name == "--frame";
+    if (!fits_capacity(name.c_str(), plan_frame ? o.plan_frame_width : o.worst_width,
+                       plan_frame ? o.plan_frame_height : o.worst_height, error))
+      return false;
+  }
   else if (name == "--max-opening")
     ok = parse_pixels(value, g.max_opening_px);
   else if (name == "--finger-width")

@@ -3,6 +3,8 @@ add_executable(quadgrasp
   main.cpp
   help_text.cpp
   arguments.cpp
+  stderr_line.cpp
+  output_names.cpp
   config_file.cpp
   plan_settings.cpp
   frame_planner.cpp

@@ -2,7 +2,9 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include "cli_error.hpp"
 
@@ -33,22 +35,79 @@ std::string Arguments::value(const std::string& option) {
   return words_[next_++];
 }
 
-double parse_number(const std::string& what, const std::string& text) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
+namespace {
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// [+-] digits [. digits] [e|E [+-] digits], at least one digit before or after the point:
+// what a person writes; strtod's extras (hex, blanks, inf, nan) are not numbers here.
+bool plain_decimal(const std::string& text) {
+  std::size_t i = 0;
+  const std::size_t n = text.size();
+  if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+  std::size_t digits = 0;
+  for (; i < n && is_digit(text[i]); ++i) ++digits;
+  if (i < n && text[i] == '.')
+    for (++i; i < n && is_digit(text[i]); ++i) ++digits;
+  if (digits == 0) return false;
+  if (i < n && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+    std::size_t exponent_digits = 0;
+    for (; i < n && is_digit(text[i]); ++i) ++exponent_digits;
+    if (exponent_digits == 0) return false;
+  }
+  return i == n;
+}
+
+bool plain_integer(const std::string& text) {
+  const std::size_t start = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
+  if (start == text.size()) return false;
+  for (std::size_t i = start; i < text.size(); ++i)
+    if (!is_digit(text[i])) return false;
+  return true;
+}
+
+}  // namespace
+
+NumberProblem read_decimal(const std::string& text, double& value) {
+  if (!plain_decimal(text)) return NumberProblem::NotANumber;
   errno = 0;
-  const double v = std::strtod(begin, &end);
-  if (text.empty() || end != begin + text.size() || errno == ERANGE || !std::isfinite(v))
-    throw CliError(what + ": '" + text + "' is not a number");
+  const double v = std::strtod(text.c_str(), nullptr);
+  // Settings become floats: a value a float holds only as a denormal (or zero) is no setting.
+  if (v != 0.0 && std::fabs(v) < double(std::numeric_limits<float>::min()))
+    return NumberProblem::TooSmall;
+  if (errno == ERANGE || !std::isfinite(v) || std::fabs(v) > kLargestSetting)
+    return NumberProblem::TooLarge;
+  value = v;
+  return NumberProblem::None;
+}
+
+std::string number_problem(const std::string& what, const std::string& text,
+                           NumberProblem problem, const char* unit) {
+  char limit[32];
+  std::snprintf(limit, sizeof limit, "%g", kLargestSetting);
+  switch (problem) {
+    case NumberProblem::None: break;
+    case NumberProblem::NotANumber: return what + ": '" + text + "' is not a number";
+    case NumberProblem::TooSmall: return what + ": " + text + " is too small to be told from zero";
+    case NumberProblem::TooLarge:
+      return what + ": " + text + " is out of range (at most " + limit + unit + ")";
+  }
+  return what + ": " + text;
+}
+
+double parse_number(const std::string& what, const std::string& text) {
+  double v = 0.0;
+  const NumberProblem problem = read_decimal(text, v);
+  if (problem != NumberProblem::None) throw CliError(number_problem(what, text, problem));
   return v;
 }
 
 long parse_integer(const std::string& what, const std::string& text, long min, long max) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
   errno = 0;
-  const long v = std::strtol(begin, &end, 10);
-  if (text.empty() || end != begin + text.size() || errno == ERANGE)
+  const long v = plain_integer(text) ? std::strtol(text.c_str(), nullptr, 10) : 0;
+  if (!plain_integer(text) || errno == ERANGE)
     throw CliError(what + ": '" + text + "' is not a whole number");
   if (v < min || v > max)
     throw CliError(what + ": " + text + " is out of range (" + std::to_string(min) + ".." +

@@ -25,6 +25,19 @@ class Arguments {
   bool has_pending_value_ = false;
 };
 
+// The largest value any planner or gripper setting may take (the core's own limit).
+constexpr double kLargestSetting = 1.0e9;
+
+enum class NumberProblem { None, NotANumber, TooSmall, TooLarge };
+
+// Strict: a plain decimal ("0.7", "7e-1", "+5"), no hex, blanks, inf or nan; and a number
+// within +-kLargestSetting that a float holds as a normal number (or zero).
+NumberProblem read_decimal(const std::string& text, double& value);
+// The one-line message for `problem` ("--bound: 1e39 is out of range (at most 1e+09)");
+// `unit` follows the limit (" px").
+std::string number_problem(const std::string& what, const std::string& text,
+                           NumberProblem problem, const char* unit = "");
+
 // Strict number parsing for option values; each throws CliError naming `what`.
 double parse_number(const std::string& what, const std::string& text);
 long parse_integer(const std::string& what, const std::string& text, long min, long max);

@@ -11,9 +11,11 @@
 #include "frame_planner.hpp"
 #include "help_text.hpp"
 #include "json_output.hpp"
+#include "output_names.hpp"
 #include "plan_outcome.hpp"
 #include "quadgrasp/host/atomic_file.hpp"
 #include "quadgrasp/host/file_camera.hpp"
+#include "stderr_line.hpp"
 
 namespace quadgrasp::cli {
 namespace {
@@ -35,13 +37,14 @@ bool parse(const std::vector<std::string>& words, BatchCommand& command) {
       return false;
     }
     if (command.settings.take(word, arguments)) continue;
-    if (word == "--csv") command.csv = arguments.value(word);
-    else if (word == "--jsonl") command.jsonl = arguments.value(word);
+    if (word == "--csv") command.csv = output_name(word, arguments.value(word));
+    else if (word == "--jsonl") command.jsonl = output_name(word, arguments.value(word));
     else if (word == "--quiet") command.quiet = true;
     else if (arguments.is_option(word)) throw CliError("batch: unknown option '" + word + "'");
     else command.sources.push_back(word);
   }
   if (command.sources.empty()) throw CliError("batch: no images or folders given");
+  check_outputs({{"--csv", command.csv}, {"--jsonl", command.jsonl}}, "");
   return true;
 }
 
@@ -108,7 +111,11 @@ int run_batch(const std::vector<std::string>& words) {
   const PlanSettings settings = command.settings.resolve();
   std::vector<std::string> paths;
   std::string error;
-  if (!host::FileCamera::list_sources(command.sources, paths, error)) throw CliError(error);
+  std::vector<std::string> skipped;
+  if (!host::FileCamera::list_sources(command.sources, paths, skipped, error))
+    throw CliError(error);
+  if (!command.quiet)
+    for (const std::string& entry : skipped) print_warning(entry);
   if (paths.empty()) throw CliError("batch: no .pgm files in " + command.sources.front());
 
   BatchOutput csv, jsonl;
@@ -127,17 +134,19 @@ int run_batch(const std::vector<std::string>& words) {
     jsonl.write(plan_json(record, settings.mm_per_px) + "\n");
     if (progress) {
       std::fprintf(stderr, "\r\033[K%zu/%zu %s", camera.served(), camera.size(),
-                   record.path.c_str());
+                   printable(record.path).c_str());
     }
     if (!record.read && !command.quiet) {
       if (progress) std::fputs("\r\033[K", stderr);
-      std::fprintf(stderr, "quadgrasp: error: %s\n", record.read_error.c_str());
+      print_error(record.read_error);
     }
   }
   if (progress) std::fputs("\r\033[K", stderr);
   csv.commit();
   jsonl.commit();
-  std::fputs(tally.summary().c_str(), stdout);
+  // An output on stdout ("-") has it to itself.
+  if (!any_to_stdout({{"", command.csv}, {"", command.jsonl}}))
+    std::fputs(tally.summary().c_str(), stdout);
   return tally.errors ? kExitBadInput : kExitGrasp;
 }
 

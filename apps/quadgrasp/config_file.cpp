@@ -1,13 +1,21 @@
 #include "config_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
-#include <fstream>
 
 #include "cli_error.hpp"
 
 namespace quadgrasp::cli {
 namespace {
+
+// A cell's settings fit in a few hundred bytes; the bounds stop a wrong path (a device, a
+// log file) from being read for ever or into memory whole.
+constexpr std::size_t kMaxConfigBytes = 65536;
+constexpr std::size_t kMaxLineBytes = 4096;
 
 std::string trim(const std::string& text) {
   const char* space = " \t\r";
@@ -16,16 +24,63 @@ std::string trim(const std::string& text) {
   return text.substr(first, text.find_last_not_of(space) - first + 1);
 }
 
+// Opened without blocking, so a FIFO nobody writes to reads as empty instead of hanging.
+std::FILE* open_config(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) throw CliError(path + ": " + std::strerror(errno));
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  std::FILE* file = ::fdopen(fd, "rb");
+  if (!file) {
+    const int e = errno;
+    ::close(fd);
+    throw CliError(path + ": " + std::strerror(e));
+  }
+  return file;
+}
+
+// The file's lines, each checked against the bounds.
+std::vector<std::string> read_lines(const std::string& path) {
+  std::FILE* file = open_config(path);
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t total = 0;
+  bool ended = false;
+  for (int c; (c = std::fgetc(file)) != EOF;) {
+    std::string problem;
+    if (++total > kMaxConfigBytes)
+      problem = path + ": larger than " + std::to_string(kMaxConfigBytes) + " bytes";
+    else if (c != '\n' && line.size() == kMaxLineBytes)
+      problem = path + ":" + std::to_string(lines.size() + 1) + ": line longer than " +
+                std::to_string(kMaxLineBytes) + " bytes";
+    if (!problem.empty()) {
+      std::fclose(file);
+      throw CliError(problem);
+    }
+    ended = c == '\n';
+    if (ended) {
+      lines.push_back(line);
+      line.clear();
+    } else {
+      line += char(c);
+    }
+  }
+  const bool failed = std::ferror(file);
+  const int e = errno;
+  std::fclose(file);
+  if (failed) throw CliError(path + ": " + std::strerror(e));
+  if (!ended && !line.empty()) lines.push_back(line);
+  return lines;
+}
+
 }  // namespace
 
 std::vector<Setting> read_config_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw CliError(path + ": " + std::strerror(errno));
   std::vector<Setting> settings;
   int number = 0;
-  for (std::string line; std::getline(in, line);) {
+  for (const std::string& line : read_lines(path)) {
     ++number;
     const std::string origin = path + ":" + std::to_string(number);
+    if (line.find('\0') != std::string::npos) throw CliError(origin + ": a NUL byte");
     const std::size_t hash = line.find('#');
     const std::string text = trim(hash == std::string::npos ? line : line.substr(0, hash));
     if (text.empty()) continue;
@@ -39,7 +94,6 @@ std::vector<Setting> read_config_file(const std::string& path) {
     if (s.value.empty()) throw CliError(origin + ": " + s.key + " has no value");
     settings.push_back(s);
   }
-  if (in.bad()) throw CliError(path + ": read error");
   return settings;
 }
 

@@ -1,6 +1,8 @@
 // quadgrasp: the command line. Dispatches to a command; turns every failure into one line on
 // stderr and a documented exit status (help_text.cpp).
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <string>
 #include <vector>
@@ -8,6 +10,8 @@
 #include "cli_error.hpp"
 #include "commands.hpp"
 #include "help_text.hpp"
+#include "quadgrasp/host/temporary_files.hpp"
+#include "stderr_line.hpp"
 
 using namespace quadgrasp::cli;
 
@@ -34,19 +38,34 @@ int dispatch(const std::vector<std::string>& words) {
   throw CliError("unknown command '" + command + "' (try: quadgrasp --help)");
 }
 
+int run(const std::vector<std::string>& words) {
+  try {
+    return dispatch(words);
+  } catch (const CliError& e) {
+    print_error(e.what());
+    return e.status;
+  } catch (const std::bad_alloc&) {
+    print_error("out of memory");
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    print_error(e.what());
+    return kExitBadInput;
+  }
+}
+
+// What stdout did not take is lost: a full disk or a closed pipe is an error, not a success.
+int finish_stdout(int status) {
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0;
+  if (flushed && !std::ferror(stdout)) return status;
+  const int e = errno ? errno : EIO;
+  print_error(std::string("stdout: write failed: ") + std::strerror(e));
+  return kExitBadInput;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return dispatch(std::vector<std::string>(argv + 1, argv + argc));
-  } catch (const CliError& e) {
-    std::fprintf(stderr, "quadgrasp: error: %s\n", e.what());
-    return e.status;
-  } catch (const std::bad_alloc&) {
-    std::fputs("quadgrasp: error: out of memory\n", stderr);
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "quadgrasp: error: %s\n", e.what());
-    return kExitBadInput;
-  }
+  quadgrasp::host::remove_temporaries_on_signal();
+  return finish_stdout(run(std::vector<std::string>(argv + 1, argv + argc)));
 }

@@ -127,6 +127,14 @@ int run_pick(const std::vector<std::string>& words) {
       float((g.width_px + 2.0 * settings.config.gripper.clearance_px) * scale);
   job.grasp = hal::GraspRequest{float(g.width_px * scale), command.speed_mm_s, command.force,
                                 command.epsilon_mm, command.epsilon_mm, command.timeout_ms};
+  // The simulated stroke is the user's own value: too short for the grasp is bad input.
+  if (!command.can && job.approach_width_mm > command.stroke_mm) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "--stroke: %g mm is narrower than the opening the grasp needs (%.3f mm)",
+                  double(command.stroke_mm), double(job.approach_width_mm));
+    throw CliError(text);
+  }
   print_pose(g, scale, job);
   if (command.can) return pick_over_can(*command.can, job);
 

@@ -7,8 +7,10 @@
 #include "frame_planner.hpp"
 #include "help_text.hpp"
 #include "json_output.hpp"
+#include "output_names.hpp"
 #include "plan_outcome.hpp"
 #include "quadgrasp/host/file_camera.hpp"
+#include "stderr_line.hpp"
 #include "summary_text.hpp"
 
 namespace quadgrasp::cli {
@@ -33,9 +35,9 @@ bool parse(const std::vector<std::string>& words, PlanCommand& command) {
     }
     if (command.settings.take(word, arguments)) continue;
     if (word == "--json") command.json = true;
-    else if (word == "--overlay") command.overlay = arguments.value(word);
+    else if (word == "--overlay") command.overlay = output_name(word, arguments.value(word));
     else if (word == "--overlay-windows") command.overlay_windows = true;
-    else if (word == "--encoded") command.encoded = arguments.value(word);
+    else if (word == "--encoded") command.encoded = output_name(word, arguments.value(word));
     else if (arguments.is_option(word)) throw CliError("plan: unknown option '" + word + "'");
     else if (command.image.empty()) command.image = word;
     else throw CliError("plan: one image at a time (use 'quadgrasp batch' for '" + word + "')");
@@ -43,6 +45,8 @@ bool parse(const std::vector<std::string>& words, PlanCommand& command) {
   if (command.image.empty()) throw CliError("plan: no image given (quadgrasp plan IMAGE.pgm)");
   if (command.overlay_windows && command.overlay.empty())
     throw CliError("plan: --overlay-windows needs --overlay OUT.ppm");
+  check_outputs({{"--overlay", command.overlay}, {"--encoded", command.encoded}},
+                command.json ? "--json" : "");
   return true;
 }
 
@@ -67,16 +71,16 @@ int run_plan(const std::vector<std::string>& words) {
       planner.write_overlay(command.overlay, record, settings.config.gripper, overlay);
     if (!command.encoded.empty()) planner.write_encoded(command.encoded, record);
   }
+  // A picture on stdout ("-") has it to itself: no summary after its bytes.
+  const bool stdout_free = !any_to_stdout({{"", command.overlay}, {"", command.encoded}});
   if (command.json) {
     std::printf("%s\n", plan_json(record, settings.mm_per_px).c_str());
-  } else if (record.read) {
+  } else if (record.read && stdout_free) {
     std::fputs(plan_summary(record, settings.mm_per_px).c_str(), stdout);
   }
-  if (!record.read) std::fprintf(stderr, "quadgrasp: error: %s\n", record.read_error.c_str());
+  if (!record.read) print_error(record.read_error);
   else if (outcome.exit_status == kExitBadInput)
-    std::fprintf(stderr, "quadgrasp: error: %s: %s\n", record.path.c_str(),
-                 status_message(record.result.status));
-  std::fflush(stdout);
+    print_error(record.path + ": " + status_message(record.result.status));
   return outcome.exit_status;
 }
 

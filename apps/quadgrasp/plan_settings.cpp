@@ -1,6 +1,8 @@
 #include "plan_settings.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <limits>
 
 #include "cli_error.hpp"
 
@@ -11,6 +13,8 @@ struct Length {
   double value = 0.0;
   bool millimetres = false;
   std::string written;  // "--max-opening 40mm" or "cell.conf:3: max-opening", for errors
+  std::string name;     // "--max-opening" or "cell.conf:3: max-opening"
+  std::string text;     // "40mm", as written
 };
 
 struct Lengths {
@@ -25,6 +29,8 @@ Length parse_length(const Setting& s, bool zero_allowed) {
   std::string text = s.value;
   Length length;
   length.written = name_of(s) + " " + s.value;
+  length.name = name_of(s);
+  length.text = s.value;
   auto ends_with = [&](const char* suffix) {
     const std::size_t n = std::char_traits<char>::length(suffix);
     return text.size() > n && text.compare(text.size() - n, n, suffix) == 0;
@@ -35,12 +41,12 @@ Length parse_length(const Setting& s, bool zero_allowed) {
   } else if (ends_with("px")) {
     text.resize(text.size() - 2);
   }
-  try {
-    length.value = parse_number(name_of(s), text);
-  } catch (const CliError&) {
+  const NumberProblem problem = read_decimal(text, length.value);
+  if (problem == NumberProblem::NotANumber)
     throw CliError(name_of(s) + ": '" + s.value +
                    "' is not a length (pixels, e.g. 24 or 24px, or millimetres, e.g. 6mm)");
-  }
+  if (problem != NumberProblem::None)
+    throw CliError(number_problem(name_of(s), s.value, problem, " px"));
   if (length.value < 0.0 || (!zero_allowed && length.value == 0.0))
     throw CliError(name_of(s) + ": " + s.value + " must be " +
                    (zero_allowed ? "zero or more" : "more than zero"));
@@ -76,11 +82,11 @@ CostWeights parse_weights(const Setting& s) {
     if ((i < 2) != (comma != std::string::npos))
       throw CliError(name_of(s) + ": '" + s.value + "' is not three weights a,b,c");
     const std::string part = s.value.substr(start, i < 2 ? comma - start : std::string::npos);
-    try {
-      w[i] = parse_number(name_of(s), part);
-    } catch (const CliError&) {
+    const NumberProblem problem = read_decimal(part, w[i]);
+    if (problem == NumberProblem::NotANumber)
       throw CliError(name_of(s) + ": '" + s.value + "' is not three weights a,b,c");
-    }
+    if (problem != NumberProblem::None)
+      throw CliError(number_problem(name_of(s), s.value, problem, " each"));
     if (w[i] < 0.0) throw CliError(name_of(s) + ": weights must be zero or more");
     start = comma + 1;
   }
@@ -124,7 +130,27 @@ float to_pixels(const std::optional<Length>& length, float fallback, double mm_p
   if (!length->millimetres) return float(length->value);
   if (mm_per_px <= 0.0)
     throw CliError(length->written + ": millimetres need the scale, --mm-per-px S");
-  return float(length->value / mm_per_px);
+  const double pixels = length->value / mm_per_px;
+  if (pixels > kLargestSetting)
+    throw CliError(number_problem(length->name, length->text, NumberProblem::TooLarge, " px"));
+  if (pixels != 0.0 && pixels < double(std::numeric_limits<float>::min()))
+    throw CliError(number_problem(length->name, length->text, NumberProblem::TooSmall));
+  return float(pixels);
+}
+
+// Every value was checked on its own as it was read; what is left is how they combine.
+std::string combination_problem(const PlannerConfig& c) {
+  const GripperModel& g = c.gripper;
+  if (!(c.contact_band_px < g.finger_depth_px + g.clearance_px)) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "--finger-depth and --clearance: together %g px, must be more than the "
+                  "contact band of %g px",
+                  double(g.finger_depth_px + g.clearance_px), double(c.contact_band_px));
+    return text;
+  }
+  return std::string("the planner settings are invalid: ") +
+         status_message(validate(c));
 }
 
 }  // namespace
@@ -167,8 +193,7 @@ PlanSettings PlanSettingsBuilder::resolve() const {
   g.finger_depth_px = to_pixels(lengths.finger_depth, g.finger_depth_px, scale);
   g.clearance_px = to_pixels(lengths.clearance, g.clearance_px, scale);
   if (validate(settings.config) != Status::Ok)
-    throw CliError(std::string("the planner settings are invalid: ") +
-                   status_message(validate(settings.config)));
+    throw CliError(combination_problem(settings.config));
   return settings;
 }
 

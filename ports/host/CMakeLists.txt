@@ -2,6 +2,8 @@
 # and a gripper simulated in software.
 add_library(quadgrasp_host STATIC
   src/pgm_reader.cpp
+  src/output_target.cpp
+  src/temporary_files.cpp
   src/atomic_file.cpp
   src/pnm_writer.cpp
   src/canvas.cpp

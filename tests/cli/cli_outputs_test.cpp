@@ -162,13 +162,13 @@ TEST_CASE("SIGTERM or SIGINT during a batch leaves no temporary file and the old
     // The temporary exists from before the first plan until the last: signal inside that span.
     // Job control (set -m): a background job of a script would otherwise ignore SIGINT.
     const std::string script =
-        "set -m\n" + QUADGRASP_CLI_LAUNCHER + quote(QUADGRASP_CLI) + " batch --quiet --csv " +
+        std::string("set -m\n") + QUADGRASP_CLI_LAUNCHER + quote(QUADGRASP_CLI) + " batch --quiet --csv " +
         quote(dir.file("out.csv")) + images + " > /dev/null 2>&1 & pid=$!\n" +
         "for i in $(seq 1 500); do ls -A " + quote(dir.path()) +
         " | grep -q '^\\.quadgrasp-' && break; sleep 0.01; done\n" + "kill -" + signal +
         " $pid; wait $pid; echo $? > " + quote(dir.file("status")) + "\n";
     write_bytes(dir.file("run.sh"), script);
-    run("bash " + quote(dir.file("run.sh")));
+    run("bash " + quote(dir.file("run.sh")) + " > /dev/null 2>&1");
     std::remove(dir.file("run.sh").c_str());
     const std::string status = read_bytes(dir.file("status"));
     std::remove(dir.file("status").c_str());

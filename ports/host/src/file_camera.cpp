@@ -19,25 +19,42 @@ bool has_pgm_suffix(const std::string& name) {
   return suffix == ".pgm";
 }
 
+// Why a *.pgm entry of a folder is not an image to serve, or "" when it is one.
+std::string reason_to_skip(const std::string& path) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) {
+    struct stat link {};
+    if (errno == ENOENT && ::lstat(path.c_str(), &link) == 0 && S_ISLNK(link.st_mode))
+      return "a dangling symbolic link";
+    return std::strerror(errno);
+  }
+  if (S_ISREG(info.st_mode)) return "";
+  if (S_ISDIR(info.st_mode)) return "a folder (folders are not searched recursively)";
+  if (S_ISFIFO(info.st_mode)) return "a FIFO, not a regular file";
+  return "not a regular file";
+}
+
 bool list_folder(const std::string& folder, std::vector<std::string>& paths,
-                 std::string& error) {
+                 std::vector<std::string>& skipped, std::string& error) {
   DIR* dir = ::opendir(folder.c_str());
   if (!dir) {
     error = folder + ": cannot list: " + std::strerror(errno);
     return false;
   }
-  std::vector<std::string> found;
+  std::vector<std::string> found, passed_over;
   const std::string prefix = folder.empty() || folder.back() == '/' ? folder : folder + "/";
   while (const dirent* entry = ::readdir(dir)) {
     const std::string name = entry->d_name;
     if (!has_pgm_suffix(name)) continue;
-    struct stat info {};
-    if (::stat((prefix + name).c_str(), &info) == 0 && S_ISREG(info.st_mode))
-      found.push_back(prefix + name);
+    const std::string reason = reason_to_skip(prefix + name);
+    if (reason.empty()) found.push_back(prefix + name);
+    else passed_over.push_back(prefix + name + ": skipped: " + reason);
   }
   ::closedir(dir);
   std::sort(found.begin(), found.end());
+  std::sort(passed_over.begin(), passed_over.end());
   paths.insert(paths.end(), found.begin(), found.end());
+  skipped.insert(skipped.end(), passed_over.begin(), passed_over.end());
   return true;
 }
 
@@ -45,6 +62,13 @@ bool list_folder(const std::string& folder, std::vector<std::string>& paths,
 
 bool FileCamera::list_sources(const std::vector<std::string>& arguments,
                               std::vector<std::string>& paths, std::string& error) {
+  std::vector<std::string> skipped;
+  return list_sources(arguments, paths, skipped, error);
+}
+
+bool FileCamera::list_sources(const std::vector<std::string>& arguments,
+                              std::vector<std::string>& paths, std::vector<std::string>& skipped,
+                              std::string& error) {
   for (const std::string& argument : arguments) {
     struct stat info {};
     if (::stat(argument.c_str(), &info) != 0) {
@@ -52,7 +76,7 @@ bool FileCamera::list_sources(const std::vector<std::string>& arguments,
       return false;
     }
     if (S_ISDIR(info.st_mode)) {
-      if (!list_folder(argument, paths, error)) return false;
+      if (!list_folder(argument, paths, skipped, error)) return false;
     } else {
       paths.push_back(argument);
     }

@@ -17,6 +17,11 @@ class FileCamera final : public hal::Camera {
   // False (see error()) when a path is neither, or a folder cannot be listed.
   static bool list_sources(const std::vector<std::string>& arguments,
                            std::vector<std::string>& paths, std::string& error);
+  // The same, and one line per *.pgm entry of a folder that is not served, saying why
+  // ("dir/x.pgm: skipped: a dangling symbolic link"), in name order.
+  static bool list_sources(const std::vector<std::string>& arguments,
+                           std::vector<std::string>& paths, std::vector<std::string>& skipped,
+                           std::string& error);
 
   hal::CaptureStatus capture(std::uint8_t* buffer, std::size_t capacity, ImageView& frame,
                              std::uint32_t timeout_ms) override;
