@@ -84,12 +84,6 @@ bool apply_option(const std::string& name, const std::string& value, BenchOption
     ok = parse_size(value, o.worst_width, o.worst_height);
   else if (name == "--frame")
     ok = parse_size(value, o.plan_frame_width, o.plan_frame_height);
-  if (ok && (name == "--size" || name == "--frame")) {
-    const bool plan_frame = name == "--frame";
-    if (!fits_capacity(name.c_str(), plan_frame ? o.plan_frame_width : o.worst_width,
-                       plan_frame ? o.plan_frame_height : o.worst_height, error))
-      return false;
-  }
   else if (name == "--max-opening")
     ok = parse_pixels(value, g.max_opening_px);
   else if (name == "--finger-width")
@@ -103,6 +97,12 @@ bool apply_option(const std::string& name, const std::string& value, BenchOption
     return false;
   }
   if (!ok) error = "bad value '" + value + "' for " + name + " (see --help)";
+  if (ok && (name == "--size" || name == "--frame")) {
+    const bool plan_frame = name == "--frame";
+    if (!fits_capacity(name.c_str(), plan_frame ? o.plan_frame_width : o.worst_width,
+                       plan_frame ? o.plan_frame_height : o.worst_height, error))
+      return false;
+  }
   return ok;
 }
 
