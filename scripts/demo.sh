@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 . scripts/lib.sh
 need_packages build-essential cmake catch2
 cmake -S . -B "$HOST_BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$HOST_BUILD_DIR" -j"$(nproc)" --target quadgrasp >/dev/null
+cmake --build "$HOST_BUILD_DIR" -j"$(nproc)" \
+  --target quadgrasp quadgrasp-bench quadgrasp-can-gripper quadgrasp-gripper-sim >/dev/null
 mkdir -p out
 set +e
 "$HOST_BUILD_DIR"/apps/quadgrasp/quadgrasp plan examples/pcd0100.pgm \

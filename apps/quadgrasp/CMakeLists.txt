@@ -5,9 +5,11 @@ add_executable(quadgrasp
   arguments.cpp
   stderr_line.cpp
   output_names.cpp
+  overlay_names.cpp
   config_file.cpp
   plan_settings.cpp
   frame_planner.cpp
+  downscale.cpp
   plan_outcome.cpp
   json_output.cpp
   summary_text.cpp

@@ -11,6 +11,7 @@
 #include "frame_planner.hpp"
 #include "help_text.hpp"
 #include "json_output.hpp"
+#include "overlay_names.hpp"
 #include "output_names.hpp"
 #include "plan_outcome.hpp"
 #include "quadgrasp/host/atomic_file.hpp"
@@ -25,6 +26,7 @@ struct BatchCommand {
   PlanSettingsBuilder settings;
   std::string csv;
   std::string jsonl;
+  std::string overlay_dir;
   bool quiet = false;
 };
 
@@ -39,6 +41,7 @@ bool parse(const std::vector<std::string>& words, BatchCommand& command) {
     if (command.settings.take(word, arguments)) continue;
     if (word == "--csv") command.csv = output_name(word, arguments.value(word));
     else if (word == "--jsonl") command.jsonl = output_name(word, arguments.value(word));
+    else if (word == "--overlay-dir") command.overlay_dir = overlay_folder(word, arguments.value(word));
     else if (word == "--quiet") command.quiet = true;
     else if (arguments.is_option(word)) throw CliError("batch: unknown option '" + word + "'");
     else command.sources.push_back(word);
@@ -67,10 +70,9 @@ struct Tally {
     const int total = ok + no_grasp + no_part + clipped + errors;
     char text[512];
     std::snprintf(text, sizeof text,
-                  "%d image%s: %d ok, %d no grasp (%d no grasp, %d no part, %d clipped), "
-                  "%d error%s\n",
-                  total, total == 1 ? "" : "s", ok, no_grasp + no_part + clipped, no_grasp,
-                  no_part, clipped, errors, errors == 1 ? "" : "s");
+                  "%d image%s: %d ok, %d no grasp, %d no part, %d clipped, %d error%s\n",
+                  total, total == 1 ? "" : "s", ok, no_grasp, no_part, clipped, errors,
+                  errors == 1 ? "" : "s");
     std::string out = text;
     if (!times_us.empty()) {
       std::vector<double> sorted = times_us;
@@ -118,6 +120,7 @@ int run_batch(const std::vector<std::string>& words) {
     for (const std::string& entry : skipped) print_warning(entry);
   if (paths.empty()) throw CliError("batch: no .pgm files in " + command.sources.front());
 
+  const OverlayNames overlays(command.overlay_dir, paths);
   BatchOutput csv, jsonl;
   csv.open(command.csv);
   jsonl.open(command.jsonl);
@@ -132,6 +135,9 @@ int run_batch(const std::vector<std::string>& words) {
     tally.add(record);
     csv.write(csv_row(record, settings.mm_per_px));
     jsonl.write(plan_json(record, settings.mm_per_px) + "\n");
+    if (overlays.wanted() && record.read)
+      planner.write_overlay(overlays.name(camera.served() - 1), record, settings.config.gripper,
+                            host::OverlayOptions{});
     if (progress) {
       std::fprintf(stderr, "\r\033[K%zu/%zu %s", camera.served(), camera.size(),
                    printable(record.path).c_str());

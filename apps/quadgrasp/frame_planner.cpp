@@ -3,6 +3,8 @@
 #include <chrono>
 
 #include "cli_error.hpp"
+#include "downscale.hpp"
+#include "quadgrasp/host/box_decimation.hpp"
 #include "quadgrasp/host/file_camera.hpp"
 #include "quadgrasp/host/pnm_writer.hpp"
 #include "quadgrasp/planner.hpp"
@@ -18,29 +20,49 @@ bool FramePlanner::plan_next(hal::Camera& camera, const std::string& path_for_er
                              const PlanSettings& settings, PlanRecord& record) {
   record = PlanRecord{};
   frame_ = ImageView{};
-  const hal::CaptureStatus captured =
-      camera.capture(frame_pixels_.data(), frame_pixels_.size(), frame_, 0);
-  if (captured == hal::CaptureStatus::EndOfStream) return false;
+  const int n = settings.downscale;
   // A file camera knows which file it read; another camera is named by the caller.
-  const auto* files = dynamic_cast<const host::FileCamera*>(&camera);
+  auto* files = dynamic_cast<host::FileCamera*>(&camera);
+  if (n > 1 && capture_pixels_.empty()) capture_pixels_.resize(kMaxPixels * std::size_t(n * n));
+  if (files) files->set_max_frame(kMaxWidth * n, kMaxHeight * n);
+  std::vector<std::uint8_t>& into = n > 1 ? capture_pixels_ : frame_pixels_;
+  ImageView captured_frame;
+  const hal::CaptureStatus captured = camera.capture(into.data(), into.size(), captured_frame, 0);
+  if (captured == hal::CaptureStatus::EndOfStream) return false;
   record.path = files ? files->current_path() : path_for_errors;
   if (captured != hal::CaptureStatus::Ok) {
     record.read_status = files ? files->last_read().status : host::PgmStatus::CannotOpen;
     record.read_error = camera.error();
+    if (captured == hal::CaptureStatus::FrameTooLarge)
+      record.read_error += n > 1 ? "; or a larger --downscale N" : "; or plan with --downscale N";
     return true;
   }
   record.read = true;
-  record.width = frame_.width;
-  record.height = frame_.height;
+  record.width = captured_frame.width;
+  record.height = captured_frame.height;
+  record.downscale = n;
+  frame_ = n > 1 ? decimate(captured_frame, n) : captured_frame;
+  PlannerConfig config = settings.config;
+  config.gripper = decimated_gripper(settings.config.gripper, n);
+  planned_gripper_ = config.gripper;
   const auto start = std::chrono::steady_clock::now();
   if (settings.exhaustive) {
-    plan_exhaustive(frame_, settings.config, *workspace_, record.result);
+    plan_exhaustive(frame_, config, *workspace_, planned_);
   } else {
-    plan(frame_, settings.config, *workspace_, record.result);
+    plan(frame_, config, *workspace_, planned_);
   }
   const auto stop = std::chrono::steady_clock::now();
   record.time_us = std::chrono::duration<double, std::micro>(stop - start).count();
+  record.result = planned_;
+  to_original_pixels(record.result, n);
   return true;
+}
+
+ImageView FramePlanner::decimate(const ImageView& captured, int n) {
+  ImageView decimated;
+  // A frame smaller than one block decimates to nothing: the planner reports invalid_image.
+  host::box_decimate(captured, n, frame_pixels_.data(), frame_pixels_.size(), decimated);
+  return decimated;
 }
 
 void FramePlanner::write_overlay(const std::string& path, const PlanRecord& record,
@@ -48,7 +70,9 @@ void FramePlanner::write_overlay(const std::string& path, const PlanRecord& reco
                                  const host::OverlayOptions& options) const {
   if (!record.read) return;
   host::RgbImage picture;
-  host::draw_overlay(frame_, *workspace_, record.result, gripper, options, picture);
+  // Drawn on the frame as planned: with --downscale, the decimated one.
+  host::draw_overlay(frame_, *workspace_, planned_, record.downscale > 1 ? planned_gripper_ : gripper,
+                     options, picture);
   const host::WriteResult written = host::write_ppm(path, picture);
   if (!written.ok) throw CliError(written.message);
 }

@@ -22,7 +22,8 @@ struct PlanRecord {
   std::string read_error;       // one line when !read
   int width = 0;
   int height = 0;
-  PlanResult result;
+  int downscale = 1;            // the frame was planned decimated N times (downscale.hpp)
+  PlanResult result;            // in the original frame's pixels
   double time_us = 0.0;         // plan() alone, not the file read
 };
 
@@ -40,9 +41,14 @@ class FramePlanner {
   void write_encoded(const std::string& path, const PlanRecord& record) const;
 
  private:
+  ImageView decimate(const ImageView& captured, int n);
+
   std::unique_ptr<Workspace> workspace_;
   std::vector<std::uint8_t> frame_pixels_;
-  ImageView frame_;
+  std::vector<std::uint8_t> capture_pixels_;  // --downscale: the whole frame before decimation
+  ImageView frame_;                            // as planned
+  PlanResult planned_;                         // in the planned frame's pixels, for pictures
+  GripperModel planned_gripper_;
 };
 
 }  // namespace quadgrasp::cli

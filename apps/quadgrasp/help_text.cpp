@@ -18,6 +18,8 @@ namespace quadgrasp::cli {
   "  --max-level N       deepest quadtree level searched, 1..12 (default 10)\n"                \
   "  --alternatives K    runner-up grasps to report, 0..4 (default 4)\n"                       \
   "  --exhaustive        try every boundary pixel instead of the quadtree (slow reference)\n"  \
+  "  --downscale N       plan the frame averaged over NxN blocks, 1..8 (a frame above the\n"   \
+  "                      capacity); the grasp is reported in the original frame's pixels\n"  \
   "  --config FILE       settings from FILE: 'key = value' lines with the option names\n"      \
   "                      above (max-opening = 40mm), '#' comments; the command line wins\n"
 

@@ -108,7 +108,8 @@ std::string plan_json(const PlanRecord& record, double mm_per_px) {
   const PlanResult& r = record.result;
   out += ",\"image\":{\"path\":" + json_string(record.path) +
          ",\"width\":" + std::to_string(record.width) +
-         ",\"height\":" + std::to_string(record.height) + "}";
+         ",\"height\":" + std::to_string(record.height) +
+         (record.downscale > 1 ? ",\"downscale\":" + std::to_string(record.downscale) : "") + "}";
   out += ",\"grasp\":" + (r.status == Status::Ok ? grasp_json(r.grasp, mm_per_px) : "null");
   out += ",\"alternatives\":[";
   const int alternatives = r.status == Status::Ok ? r.alternative_count : 0;

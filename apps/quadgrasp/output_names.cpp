@@ -1,5 +1,7 @@
 #include "output_names.hpp"
 
+#include <cctype>
+
 #include "cli_error.hpp"
 #include "quadgrasp/host/output_target.hpp"
 
@@ -8,6 +10,17 @@ namespace quadgrasp::cli {
 std::string output_name(const std::string& option, const std::string& value) {
   if (value.empty()) throw CliError(option + ": the file name is empty");
   return value;
+}
+
+std::string picture_name(const std::string& option, const std::string& value, const char* what) {
+  const std::string name = output_name(option, value);
+  std::string suffix = name.substr(name.find_last_of('.') == std::string::npos
+                                       ? name.size()
+                                       : name.find_last_of('.'));
+  for (char& c : suffix) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (suffix == ".png" || suffix == ".jpg" || suffix == ".jpeg")
+    throw CliError(option + ": " + name + ": " + what);
+  return name;
 }
 
 void check_outputs(const std::vector<NamedOutput>& outputs, const std::string& stdout_user) {

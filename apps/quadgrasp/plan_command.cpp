@@ -25,6 +25,9 @@ struct PlanCommand {
   std::string encoded;
 };
 
+const char* const kOverlayFormat = "the overlay is a PPM picture; name it .ppm (pnmtopng converts it)";
+const char* const kEncodedFormat = "the boundary image is a PGM picture; name it .pgm";
+
 bool parse(const std::vector<std::string>& words, PlanCommand& command) {
   Arguments arguments(words);
   while (!arguments.done()) {
@@ -35,9 +38,9 @@ bool parse(const std::vector<std::string>& words, PlanCommand& command) {
     }
     if (command.settings.take(word, arguments)) continue;
     if (word == "--json") command.json = true;
-    else if (word == "--overlay") command.overlay = output_name(word, arguments.value(word));
+    else if (word == "--overlay") command.overlay = picture_name(word, arguments.value(word), kOverlayFormat);
     else if (word == "--overlay-windows") command.overlay_windows = true;
-    else if (word == "--encoded") command.encoded = output_name(word, arguments.value(word));
+    else if (word == "--encoded") command.encoded = picture_name(word, arguments.value(word), kEncodedFormat);
     else if (arguments.is_option(word)) throw CliError("plan: unknown option '" + word + "'");
     else if (command.image.empty()) command.image = word;
     else throw CliError("plan: one image at a time (use 'quadgrasp batch' for '" + word + "')");

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "cli_error.hpp"
+#include "downscale.hpp"
 
 namespace quadgrasp::cli {
 namespace {
@@ -116,6 +117,8 @@ void apply(const Setting& s, PlanSettings& settings, Lengths& lengths) {
     c.max_level = int(parse_integer(name_of(s), s.value, 1, kMaxLevels));
   } else if (k == "alternatives") {
     c.alternatives = int(parse_integer(name_of(s), s.value, 0, kMaxAlternatives));
+  } else if (k == "downscale") {
+    settings.downscale = int(parse_integer(name_of(s), s.value, 1, kMaxDownscale));
   } else if (k == "mm-per-px") {
     settings.mm_per_px = parse_number(name_of(s), s.value);
     if (settings.mm_per_px <= 0.0)
@@ -159,7 +162,7 @@ const std::vector<std::string>& planner_setting_keys() {
   static const std::vector<std::string> keys = {
       "max-opening", "finger-width", "finger-depth", "clearance",    "threshold",
       "polarity",    "bound",        "weights",      "max-level",    "alternatives",
-      "mm-per-px"};
+      "mm-per-px",   "downscale"};
   return keys;
 }
 

@@ -16,6 +16,7 @@ struct PlanSettings {
   PlannerConfig config;    // ready to plan with after resolve()
   double mm_per_px = 0.0;  // 0: not given
   bool exhaustive = false; // plan_exhaustive() instead of the quadtree planner
+  int downscale = 1;       // plan the frame box-decimated N times (downscale.hpp)
 };
 
 // Collects the settings while a command line is parsed.

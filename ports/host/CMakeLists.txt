@@ -8,6 +8,7 @@ add_library(quadgrasp_host STATIC
   src/pnm_writer.cpp
   src/canvas.cpp
   src/overlay.cpp
+  src/box_decimation.cpp
   src/file_camera.cpp
   src/simulated_gripper.cpp
 )

@@ -18,10 +18,10 @@ TEST_CASE("batch plans a folder and writes one CSV row and one JSON line per ima
   CHECK(r.status == 0);
   CHECK(r.err.empty());  // not a terminal: no progress
   std::smatch m;
-  REQUIRE(std::regex_search(r.out, m, std::regex("^3 images: ([0-9]+) ok, ([0-9]+) no grasp "
-                                                 "\\(([0-9]+) no grasp, ([0-9]+) no part, "
-                                                 "([0-9]+) clipped\\), 0 errors\n")));
-  CHECK(std::stoi(m[1]) + std::stoi(m[2]) == 3);
+  REQUIRE(std::regex_search(r.out, m, std::regex("^3 images: ([0-9]+) ok, ([0-9]+) no grasp, "
+                                                 "([0-9]+) no part, ([0-9]+) clipped, "
+                                                 "0 errors\n")));
+  CHECK(std::stoi(m[1]) + std::stoi(m[2]) + std::stoi(m[3]) + std::stoi(m[4]) == 3);
   CHECK(std::regex_search(r.out, std::regex("plan time: median [0-9]+ us, max [0-9]+ us \\(3 plans\\)")));
 
   const auto rows = CliRun::lines(read_bytes(dir.file("out.csv")));

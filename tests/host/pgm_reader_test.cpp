@@ -150,9 +150,11 @@ TEST_CASE("a frame at exactly the capacity is read, one pixel more is refused", 
   CHECK(fits.pixels == std::vector<std::uint8_t>(12, 7));
   const Decoded wide = decode("P5 5 3 255\n" + std::string(15, '\x07'), capacity);
   CHECK(wide.result.status == PgmStatus::TooLarge);
-  CHECK(wide.result.message == "mem.pgm: width 5 exceeds the frame capacity 4x3");
+  CHECK(wide.result.message == "mem.pgm: width 5 exceeds the frame capacity 4x3 (build with "
+                                "-DQUADGRASP_MAX_FRAME=WxH for larger frames)");
   const Decoded tall = decode("P5 4 4 255\n" + std::string(16, '\x07'), capacity);
-  CHECK(tall.result.message == "mem.pgm: height 4 exceeds the frame capacity 4x3");
+  CHECK(tall.result.message == "mem.pgm: height 4 exceeds the frame capacity 4x3 (build with "
+                                "-DQUADGRASP_MAX_FRAME=WxH for larger frames)");
   capacity.bytes = 11;
   const Decoded small = decode("P5 4 3 255\n" + std::string(12, '\x07'), capacity);
   CHECK(small.result.status == PgmStatus::TooLarge);

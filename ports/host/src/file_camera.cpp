@@ -93,6 +93,8 @@ hal::CaptureStatus FileCamera::capture(std::uint8_t* buffer, std::size_t capacit
   current_ = paths_[next_++];
   FrameCapacity fits;
   fits.bytes = capacity;
+  fits.max_width = max_width_;
+  fits.max_height = max_height_;
   last_read_ = read_pgm_file(current_, buffer, fits, frame);
   error_ = last_read_.message;
   switch (last_read_.status) {

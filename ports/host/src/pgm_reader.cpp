@@ -8,6 +8,9 @@
 //     format's definition does, because anything else means a damaged file.
 #include "quadgrasp/host/pgm_reader.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -157,6 +160,17 @@ bool read_field(Scanner& in, const std::string& name, const char* field, std::ui
   return false;
 }
 
+// Photos come as PNG or JPEG: say how to make a PGM of one rather than only "not a PGM".
+const char* conversion_hint(int first, int second) {
+  if (first == 0x89 && second == 'P')
+    return "not a PGM file (a PNG image; convert it: pngtopnm IN.png | ppmtopgm > OUT.pgm, "
+           "or ImageMagick: convert IN.png -colorspace Gray OUT.pgm)";
+  if (first == 0xff && second == 0xd8)
+    return "not a PGM file (a JPEG image; convert it: jpegtopnm IN.jpg | ppmtopgm > OUT.pgm, "
+           "or ImageMagick: convert IN.jpg -colorspace Gray OUT.pgm)";
+  return nullptr;
+}
+
 PgmReadResult check_magic(Scanner& in, const std::string& name, bool& plain) {
   const int p = in.get();
   const int kind = p == kEnd ? kEnd : in.get();
@@ -182,6 +196,7 @@ PgmReadResult check_magic(Scanner& in, const std::string& name, bool& plain) {
                    std::string("not a PGM file (magic P") + static_cast<char>(kind) + what + ")");
   }
   if (kind == kEnd) return failure(name, PgmStatus::NotPgm, "not a PGM file (one byte long)");
+  if (const char* hint = conversion_hint(p, kind)) return failure(name, PgmStatus::NotPgm, hint);
   char text[64];
   std::snprintf(text, sizeof text, "not a PGM file (starts with bytes 0x%02x 0x%02x)", p & 0xff,
                 kind & 0xff);
@@ -270,7 +285,7 @@ PgmReadResult read_header(Scanner& in, const std::string& name, const FrameCapac
     return failure(name, PgmStatus::BadHeader,
                    "bad header: " + byte_text(maxval.junk) +
                        " where the maxval should be (an unsigned decimal number)");
-  char text[128];
+  char text[192];
   if (width == 0) return failure(name, PgmStatus::BadHeader, "width 0 is invalid");
   if (height == 0) return failure(name, PgmStatus::BadHeader, "height 0 is invalid");
   if (maxval.value == 0) return failure(name, PgmStatus::BadMaxval, "maxval 0 is invalid");
@@ -281,7 +296,9 @@ PgmReadResult read_header(Scanner& in, const std::string& name, const FrameCapac
   if (width > std::uint32_t(capacity.max_width) || height > std::uint32_t(capacity.max_height) ||
       std::size_t(width) * height > capacity.bytes) {
     const bool wide = width > std::uint32_t(capacity.max_width);
-    std::snprintf(text, sizeof text, "%s %u exceeds the frame capacity %dx%d",
+    std::snprintf(text, sizeof text,
+                  "%s %u exceeds the frame capacity %dx%d (build with "
+                  "-DQUADGRASP_MAX_FRAME=WxH for larger frames)",
                   wide ? "width" : "height", wide ? width : height, capacity.max_width,
                   capacity.max_height);
     if (!wide && height <= std::uint32_t(capacity.max_height))
@@ -331,6 +348,20 @@ class MemorySource final : public ByteSource {
   std::size_t left_;
 };
 
+// A FIFO nobody writes to reads as empty (a truncated file) instead of blocking for ever.
+std::FILE* open_for_reading(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) return nullptr;
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  std::FILE* file = ::fdopen(fd, "rb");
+  if (!file) {
+    const int e = errno;
+    ::close(fd);
+    errno = e;
+  }
+  return file;
+}
+
 }  // namespace
 
 PgmReadResult read_pgm(ByteSource& source, const std::string& name, std::uint8_t* pixels,
@@ -348,7 +379,7 @@ PgmReadResult read_pgm(ByteSource& source, const std::string& name, std::uint8_t
 
 PgmReadResult read_pgm_file(const std::string& path, std::uint8_t* pixels,
                             const FrameCapacity& capacity, ImageView& frame) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
+  std::FILE* file = open_for_reading(path);
   if (!file) return failure(path, PgmStatus::CannotOpen, std::strerror(errno));
   FileSource source(file);
   PgmReadResult result = read_pgm(source, path, pixels, capacity, frame);

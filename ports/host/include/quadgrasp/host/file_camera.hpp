@@ -26,6 +26,12 @@ class FileCamera final : public hal::Camera {
   hal::CaptureStatus capture(std::uint8_t* buffer, std::size_t capacity, ImageView& frame,
                              std::uint32_t timeout_ms) override;
   const char* error() const override { return error_.c_str(); }
+  // The largest frame served (default the planner's kMaxWidth x kMaxHeight); the buffer given
+  // to capture() bounds it too.
+  void set_max_frame(int width, int height) {
+    max_width_ = width;
+    max_height_ = height;
+  }
 
   // The file the last capture read (or tried to).
   const std::string& current_path() const { return current_; }
@@ -36,6 +42,8 @@ class FileCamera final : public hal::Camera {
  private:
   std::vector<std::string> paths_;
   std::size_t next_ = 0;
+  int max_width_ = kMaxWidth;
+  int max_height_ = kMaxHeight;
   std::string current_;
   std::string error_;
   PgmReadResult last_read_;

@@ -1,0 +1,16 @@
+#pragma once
+// `--downscale N`: the planner sees the frame box-decimated N times (box_decimation.hpp), with
+// the gripper's lengths divided by N; what it finds is reported in the original frame's
+// pixels: a point (x, y) of the decimated frame is N*x + (N-1)/2 in the original (the centre
+// of its block), lengths and bounding boxes are N times larger, areas N*N.
+#include "quadgrasp/plan_result.hpp"
+#include "quadgrasp/planner_config.hpp"
+
+namespace quadgrasp::cli {
+
+constexpr int kMaxDownscale = 8;
+
+GripperModel decimated_gripper(const GripperModel& gripper, int n);
+void to_original_pixels(PlanResult& result, int n);
+
+}  // namespace quadgrasp::cli
