@@ -27,6 +27,8 @@ add_subdirectory(core)
 add_subdirectory(hal)
 # The CANopen master is OS-free: every build has it, the bare-metal firmware included.
 add_subdirectory(canopen)
+# Pixels to robot millimetres: OS-free as well, for the programs and any firmware.
+add_subdirectory(calibration)
 if(QUADGRASP_BUILD_PORTS)
   add_subdirectory(ports)
 endif()
