@@ -10,6 +10,9 @@ add_executable(quadgrasp
   plan_settings.cpp
   frame_planner.cpp
   downscale.cpp
+  calibration_file.cpp
+  robot_grasp.cpp
+  calibrate_command.cpp
   plan_outcome.cpp
   json_output.cpp
   summary_text.cpp
@@ -20,6 +23,6 @@ add_executable(quadgrasp
   pick_sequence.cpp
   pick_over_can.cpp
 )
-target_link_libraries(quadgrasp PRIVATE quadgrasp_host quadgrasp_socketcan quadgrasp_hal quadgrasp_core)
+target_link_libraries(quadgrasp PRIVATE quadgrasp_calibration quadgrasp_host quadgrasp_socketcan quadgrasp_hal quadgrasp_core)
 target_compile_definitions(quadgrasp PRIVATE QUADGRASP_VERSION="${PROJECT_VERSION}")
 target_compile_options(quadgrasp PRIVATE -Werror)

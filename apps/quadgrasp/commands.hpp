@@ -9,5 +9,6 @@ namespace quadgrasp::cli {
 int run_plan(const std::vector<std::string>& words);
 int run_batch(const std::vector<std::string>& words);
 int run_pick(const std::vector<std::string>& words);
+int run_calibrate(const std::vector<std::string>& words);
 
 }  // namespace quadgrasp::cli

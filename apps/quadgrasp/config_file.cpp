@@ -38,8 +38,9 @@ std::FILE* open_config(const std::string& path) {
   return file;
 }
 
-// The file's lines, each checked against the bounds.
-std::vector<std::string> read_lines(const std::string& path) {
+}  // namespace
+
+std::vector<std::string> read_bounded_lines(const std::string& path) {
   std::FILE* file = open_config(path);
   std::vector<std::string> lines;
   std::string line;
@@ -72,12 +73,10 @@ std::vector<std::string> read_lines(const std::string& path) {
   return lines;
 }
 
-}  // namespace
-
 std::vector<Setting> read_config_file(const std::string& path) {
   std::vector<Setting> settings;
   int number = 0;
-  for (const std::string& line : read_lines(path)) {
+  for (const std::string& line : read_bounded_lines(path)) {
     ++number;
     const std::string origin = path + ":" + std::to_string(number);
     if (line.find('\0') != std::string::npos) throw CliError(origin + ": a NUL byte");

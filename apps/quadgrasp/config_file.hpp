@@ -16,4 +16,8 @@ struct Setting {
 // Throws CliError naming the file (and line) on any problem.
 std::vector<Setting> read_config_file(const std::string& path);
 
+// The lines of a small text file, each and all bounded in size (a device or a wrong path is
+// refused at the bound, not read for ever); throws CliError naming the file and line.
+std::vector<std::string> read_bounded_lines(const std::string& path);
+
 }  // namespace quadgrasp::cli

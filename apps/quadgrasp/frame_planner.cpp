@@ -55,6 +55,10 @@ bool FramePlanner::plan_next(hal::Camera& camera, const std::string& path_for_er
   record.time_us = std::chrono::duration<double, std::micro>(stop - start).count();
   record.result = planned_;
   to_original_pixels(record.result, n);
+  RobotGrasp robot;
+  if (settings.calibration && record.result.status == Status::Ok &&
+      robot_grasp(*settings.calibration, record.result.grasp, robot))
+    record.robot = robot;
   return true;
 }
 

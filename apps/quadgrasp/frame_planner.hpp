@@ -2,10 +2,12 @@
 // One frame from a camera through the planner, timed; and the pictures of that plan. Owns the
 // planner's workspace (allocated once, ~20 MB, never on the stack) and the frame buffer.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "plan_settings.hpp"
+#include "robot_grasp.hpp"
 #include "quadgrasp/hal/camera.hpp"
 #include "quadgrasp/host/overlay.hpp"
 #include "quadgrasp/host/pgm_reader.hpp"
@@ -24,6 +26,7 @@ struct PlanRecord {
   int height = 0;
   int downscale = 1;            // the frame was planned decimated N times (downscale.hpp)
   PlanResult result;            // in the original frame's pixels
+  std::optional<RobotGrasp> robot;  // the grasp in the robot frame, with --calibration
   double time_us = 0.0;         // plan() alone, not the file read
 };
 

@@ -18,6 +18,8 @@ namespace quadgrasp::cli {
   "  --max-level N       deepest quadtree level searched, 1..12 (default 10)\n"                \
   "  --alternatives K    runner-up grasps to report, 0..4 (default 4)\n"                       \
   "  --exhaustive        try every boundary pixel instead of the quadtree (slow reference)\n"  \
+  "  --calibration FILE  image pixels to robot millimetres (quadgrasp calibrate writes it):\n" \
+  "                      the grasp also gets its robot-frame centre, angle and width\n"      \
   "  --downscale N       plan the frame averaged over NxN blocks, 1..8 (a frame above the\n"   \
   "                      capacity); the grasp is reported in the original frame's pixels\n"  \
   "  --config FILE       settings from FILE: 'key = value' lines with the option names\n"      \
@@ -38,6 +40,8 @@ const char* const kMainHelp =
     "  quadgrasp batch DIR|FILES... [options]       plan many images, print a summary\n"
     "  quadgrasp pick IMAGE.pgm --mm-per-px S --sim [options]\n"
     "                                               plan, then grasp with a simulated gripper\n"
+    "  quadgrasp calibrate PAIRS [--model affine|homography] [--out FILE]\n"
+    "                                               fit pixels to robot millimetres\n"
     "  quadgrasp --help | COMMAND --help | --version\n"
     "\n"
     "Images are PGM (P5 or P2, maxval 1..65535). Coordinates are pixels: x right, y down,\n"
@@ -76,6 +80,21 @@ const char* const kBatchHelp =
     "Exit status:\n"
     "  0  every image was read and planned (whatever the outcome)\n"
     "  2  bad usage, or at least one image could not be read (each is named on stderr)\n";
+
+const char* const kCalibrateHelp =
+    "Usage: quadgrasp calibrate PAIRS [--model affine|homography] [--out FILE]\n"
+    "\n"
+    "Fits a map from image pixels to robot millimetres by least squares. PAIRS has one pair\n"
+    "a line, 'u v x y': a pixel (u right, v down) and where the robot measured that point\n"
+    "on the work plane, in mm; '#' starts a comment. An affine map (camera looking straight\n"
+    "down) needs 3 pairs, a homography (tilted camera) 4; more are averaged by least squares.\n"
+    "Prints each pair's residual and the calibration, or writes it to --out FILE; give it to\n"
+    "plan, batch or pick with --calibration FILE.\n"
+    "\n"
+    "Exit status:\n"
+    "  0  fitted\n"
+    "  2  bad usage, an unreadable pairs file, or pairs that determine no map (too few,\n"
+    "     all on one line, three of four on one line)\n";
 
 const char* const kPickHelp =
     "Usage: quadgrasp pick IMAGE.pgm --mm-per-px S (--sim | --can IFACE --node N) [options]\n"

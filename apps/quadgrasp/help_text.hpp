@@ -6,5 +6,6 @@ extern const char* const kMainHelp;
 extern const char* const kPlanHelp;
 extern const char* const kBatchHelp;
 extern const char* const kPickHelp;
+extern const char* const kCalibrateHelp;
 
 }  // namespace quadgrasp::cli

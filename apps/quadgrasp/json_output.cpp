@@ -53,6 +53,12 @@ std::string grasp_json(const Grasp& g, double mm_per_px) {
   return out;
 }
 
+std::string robot_json(const RobotGrasp& g) {
+  return "{\"center_mm\":[" + number(g.center_x_mm, 3) + "," + number(g.center_y_mm, 3) +
+         "],\"angle_deg\":" + number(g.angle_deg, 3) + ",\"width_mm\":" + number(g.width_mm, 3) +
+         "}";
+}
+
 std::string rejected_json(const Rejections& r) {
   return "{\"no_opposite\":" + std::to_string(r.no_opposite) +
          ",\"too_wide\":" + std::to_string(r.too_wide) +
@@ -110,7 +116,9 @@ std::string plan_json(const PlanRecord& record, double mm_per_px) {
          ",\"width\":" + std::to_string(record.width) +
          ",\"height\":" + std::to_string(record.height) +
          (record.downscale > 1 ? ",\"downscale\":" + std::to_string(record.downscale) : "") + "}";
-  out += ",\"grasp\":" + (r.status == Status::Ok ? grasp_json(r.grasp, mm_per_px) : "null");
+  std::string grasp = r.status == Status::Ok ? grasp_json(r.grasp, mm_per_px) : "null";
+  if (record.robot) grasp.insert(grasp.size() - 1, ",\"robot\":" + robot_json(*record.robot));
+  out += ",\"grasp\":" + grasp;
   out += ",\"alternatives\":[";
   const int alternatives = r.status == Status::Ok ? r.alternative_count : 0;
   for (int i = 0; i < alternatives && i < kMaxAlternatives; ++i)

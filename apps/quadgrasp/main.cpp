@@ -35,6 +35,7 @@ int dispatch(const std::vector<std::string>& words) {
   if (command == "plan") return run_plan(rest);
   if (command == "batch") return run_batch(rest);
   if (command == "pick") return run_pick(rest);
+  if (command == "calibrate") return run_calibrate(rest);
   throw CliError("unknown command '" + command + "' (try: quadgrasp --help)");
 }
 

@@ -90,12 +90,22 @@ bool parse(const std::vector<std::string>& words, PickCommand& command) {
   return true;
 }
 
-void print_pose(const Grasp& g, double mm_per_px, const PickJob& job) {
-  std::printf("grasp pose  centre (%.2f, %.2f) px = (%.3f, %.3f) mm, axis %.1f deg\n",
-              g.center.x, g.center.y, g.center.x * mm_per_px, g.center.y * mm_per_px,
-              g.angle_deg);
+void print_pose(const Grasp& g, double mm_per_px, const PickJob& job, bool calibrated) {
+  // With a calibration the frame's origin is no robot position: the robot pose says where.
+  if (calibrated)
+    std::printf("grasp pose  centre (%.2f, %.2f) px, axis %.1f deg\n", g.center.x, g.center.y,
+                g.angle_deg);
+  else
+    std::printf("grasp pose  centre (%.2f, %.2f) px = (%.3f, %.3f) mm, axis %.1f deg\n",
+                g.center.x, g.center.y, g.center.x * mm_per_px, g.center.y * mm_per_px,
+                g.angle_deg);
   std::printf("            width %.2f px = %.3f mm, open to %.3f mm before closing\n",
               g.width_px, g.width_px * mm_per_px, job.approach_width_mm);
+}
+
+void print_robot_pose(const RobotGrasp& r) {
+  std::printf("robot pose  centre (%.3f, %.3f) mm, axis %.2f deg, width %.3f mm (calibrated)\n",
+              r.center_x_mm, r.center_y_mm, r.angle_deg, r.width_mm);
 }
 
 }  // namespace
@@ -104,8 +114,9 @@ int run_pick(const std::vector<std::string>& words) {
   PickCommand command;
   if (!parse(words, command)) return kExitGrasp;
   const PlanSettings settings = command.settings.resolve();
-  if (settings.mm_per_px <= 0.0)
-    throw CliError("pick: needs --mm-per-px S to turn the planned grasp into jaw widths");
+  if (settings.mm_per_px <= 0.0 && !settings.calibration)
+    throw CliError("pick: needs --mm-per-px S or --calibration FILE to turn the planned grasp "
+                   "into jaw widths");
 
   FramePlanner planner;
   host::FileCamera camera({command.image});
@@ -121,7 +132,10 @@ int run_pick(const std::vector<std::string>& words) {
   }
 
   const Grasp& g = record.result.grasp;
-  const double scale = settings.mm_per_px;
+  if (settings.calibration && !record.robot)
+    throw CliError(record.path + ": the grasp lies beyond the calibration's horizon");
+  // Millimetres per pixel at the grasp: from the calibration where there is one.
+  const double scale = record.robot ? record.robot->width_mm / g.width_px : settings.mm_per_px;
   PickJob job;
   job.approach_width_mm =
       float((g.width_px + 2.0 * settings.config.gripper.clearance_px) * scale);
@@ -135,7 +149,8 @@ int run_pick(const std::vector<std::string>& words) {
                   double(command.stroke_mm), double(job.approach_width_mm));
     throw CliError(text);
   }
-  print_pose(g, scale, job);
+  print_pose(g, scale, job, bool(record.robot));
+  if (record.robot) print_robot_pose(*record.robot);
   if (command.can) return pick_over_can(*command.can, job);
 
   host::SimulatedGripperConfig simulated;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "cli_error.hpp"
+#include "calibration_file.hpp"
 #include "downscale.hpp"
 
 namespace quadgrasp::cli {
@@ -117,6 +118,8 @@ void apply(const Setting& s, PlanSettings& settings, Lengths& lengths) {
     c.max_level = int(parse_integer(name_of(s), s.value, 1, kMaxLevels));
   } else if (k == "alternatives") {
     c.alternatives = int(parse_integer(name_of(s), s.value, 0, kMaxAlternatives));
+  } else if (k == "calibration") {
+    settings.calibration = read_calibration_file(s.value);
   } else if (k == "downscale") {
     settings.downscale = int(parse_integer(name_of(s), s.value, 1, kMaxDownscale));
   } else if (k == "mm-per-px") {
@@ -162,7 +165,7 @@ const std::vector<std::string>& planner_setting_keys() {
   static const std::vector<std::string> keys = {
       "max-opening", "finger-width", "finger-depth", "clearance",    "threshold",
       "polarity",    "bound",        "weights",      "max-level",    "alternatives",
-      "mm-per-px",   "downscale"};
+      "mm-per-px",   "downscale",    "calibration"};
   return keys;
 }
 

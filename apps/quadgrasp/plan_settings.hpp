@@ -8,6 +8,7 @@
 
 #include "arguments.hpp"
 #include "config_file.hpp"
+#include "quadgrasp/calibration/plane_map.hpp"
 #include "quadgrasp/planner_config.hpp"
 
 namespace quadgrasp::cli {
@@ -17,6 +18,7 @@ struct PlanSettings {
   double mm_per_px = 0.0;  // 0: not given
   bool exhaustive = false; // plan_exhaustive() instead of the quadtree planner
   int downscale = 1;       // plan the frame box-decimated N times (downscale.hpp)
+  std::optional<calibration::PlaneMap> calibration;  // --calibration: pixels to robot mm
 };
 
 // Collects the settings while a command line is parsed.

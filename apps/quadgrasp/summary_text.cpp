@@ -39,6 +39,10 @@ std::string plan_summary(const PlanRecord& record, double mm_per_px) {
   std::string out = format("image   %s  %dx%d\n", record.path.c_str(), record.width, record.height);
   if (r.status == Status::Ok) {
     out += grasp_lines(r.grasp, mm_per_px);
+    if (record.robot)
+      out += format("robot   centre (%.3f, %.3f) mm  axis %.2f deg  width %.3f mm\n",
+                    record.robot->center_x_mm, record.robot->center_y_mm,
+                    record.robot->angle_deg, record.robot->width_mm);
     if (r.alternative_count > 0)
       out += format("        %d alternative%s (see --json)\n", r.alternative_count,
                     r.alternative_count == 1 ? "" : "s");
