@@ -9,7 +9,8 @@ add_executable(quadgrasp_bench_tests
   test_inputs.cpp
   test_probes.cpp
   test_command_line.cpp
-  test_frame_capacity.cpp)
+  test_frame_capacity.cpp
+  test_plan_settings.cpp)
 target_link_libraries(quadgrasp_bench_tests PRIVATE quadgrasp_bench_parts quadgrasp_test_main)
 target_compile_definitions(quadgrasp_bench_tests PRIVATE
   QUADGRASP_BENCH_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
