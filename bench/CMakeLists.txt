@@ -48,7 +48,7 @@ add_library(quadgrasp_bench_parts STATIC
   ${QUADGRASP_BENCH_FOOTPRINTS}
   $<TARGET_OBJECTS:quadgrasp_bench_footprint_linked>)
 target_include_directories(quadgrasp_bench_parts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quadgrasp_bench_parts PUBLIC quadgrasp_host quadgrasp_core Threads::Threads)
+target_link_libraries(quadgrasp_bench_parts PUBLIC quadgrasp_plan_settings quadgrasp_host quadgrasp_core Threads::Threads)
 target_compile_definitions(quadgrasp_bench_parts PRIVATE
   QUADGRASP_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   QUADGRASP_BENCH_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

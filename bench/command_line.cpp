@@ -1,9 +1,13 @@
 #include "command_line.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+
+#include "cli_error.hpp"
+#include "plan_settings.hpp"
 
 #ifndef QUADGRASP_BENCH_DATA_DIR
 #define QUADGRASP_BENCH_DATA_DIR "bench/data"
@@ -18,16 +22,6 @@ bool parse_int(const std::string& text, int low, int high, int& value) {
   const long v = std::strtol(text.c_str(), &end, 10);
   if (errno != 0 || end == text.c_str() || *end != '\0' || v < low || v > high) return false;
   value = static_cast<int>(v);
-  return true;
-}
-
-bool parse_pixels(const std::string& text, float& value) {
-  errno = 0;
-  char* end = nullptr;
-  const float v = std::strtof(text.c_str(), &end);
-  if (errno != 0 || end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < 0.0f)
-    return false;
-  value = v;
   return true;
 }
 
@@ -63,10 +57,23 @@ bool fits_capacity(const char* option, int width, int height, std::string& error
   return false;
 }
 
+// The gripper and planner options of `quadgrasp plan` and --config: read by its own code
+// (apps/quadgrasp/plan_settings.hpp), so millimetres and config files work alike. Frame
+// options (--downscale, --calibration) do not apply to timing a plan.
+bool is_plan_setting(const std::string& name) {
+  if (name == "--config") return true;
+  if (name.rfind("--", 0) != 0 || name == "--downscale" || name == "--calibration") return false;
+  const auto& keys = cli::planner_setting_keys();
+  return std::find(keys.begin(), keys.end(), name.substr(2)) != keys.end();
+}
+
 // One "--name value" option; false with `error` set when it is unknown or its value is bad.
 bool apply_option(const std::string& name, const std::string& value, BenchOptions& o,
-                  std::string& error) {
-  GripperModel& g = o.config.gripper;
+                  cli::PlanSettingsBuilder& settings, std::string& error) {
+  if (is_plan_setting(name)) {
+    cli::Arguments just_the_value({value});
+    return settings.take(name, just_the_value);
+  }
   bool ok = true;
   if (name == "--runs")
     ok = parse_int(value, 1, 100000000, o.runs);
@@ -84,14 +91,6 @@ bool apply_option(const std::string& name, const std::string& value, BenchOption
     ok = parse_size(value, o.worst_width, o.worst_height);
   else if (name == "--frame")
     ok = parse_size(value, o.plan_frame_width, o.plan_frame_height);
-  else if (name == "--max-opening")
-    ok = parse_pixels(value, g.max_opening_px);
-  else if (name == "--finger-width")
-    ok = parse_pixels(value, g.finger_width_px);
-  else if (name == "--finger-depth")
-    ok = parse_pixels(value, g.finger_depth_px);
-  else if (name == "--clearance")
-    ok = parse_pixels(value, g.clearance_px);
   else {
     error = "unknown option '" + name + "' (see --help)";
     return false;
@@ -110,6 +109,7 @@ bool apply_option(const std::string& name, const std::string& value, BenchOption
 
 bool parse_command_line(int argc, const char* const* argv, BenchOptions& o, std::string& error) {
   o.data_dir = QUADGRASP_BENCH_DATA_DIR;
+  cli::PlanSettingsBuilder settings;
   int i = 1;
   if (i < argc && argv[i][0] != '-') {
     if (!parse_command(argv[i], o.command)) {
@@ -140,14 +140,16 @@ bool parse_command_line(int argc, const char* const* argv, BenchOptions& o, std:
       error = "option " + arg + " needs a value (see --help)";
       return false;
     }
-    if (!apply_option(arg, argv[++i], o, error)) return false;
+    if (!apply_option(arg, argv[++i], o, settings, error)) return false;
   }
   if (o.command == Command::Plan && o.images.empty()) {
     error = "plan needs at least one IMAGE.pgm";
     return false;
   }
-  if (validate(o.config) != Status::Ok) {
-    error = "the gripper options make an invalid planner configuration";
+  try {
+    o.config = settings.resolve().config;
+  } catch (const cli::CliError& e) {
+    error = e.what();
     return false;
   }
   return true;
@@ -180,8 +182,12 @@ options:
   --frame WxH          plan: centre each image in a WxH frame of its background
   --size WxH           frame size of the generated worst cases, 64..4096 a side
                        (default 640x480)
-  --max-opening PX  --finger-width PX  --finger-depth PX  --clearance PX
-                       the gripper, in pixels (defaults 160, 24, 12, 2)
+  --max-opening L  --finger-width L  --finger-depth L  --clearance L
+                       the gripper, in pixels (defaults 160, 24, 12, 2) or, with
+                       --mm-per-px S, in millimetres (40mm), as quadgrasp plan takes them
+  --threshold, --polarity, --bound, --weights, --max-level, --alternatives
+                       the planner's settings, as quadgrasp plan takes them
+  --config FILE        the settings from a cell's config file (the command line wins)
 
 exit status: 0 done, 1 an input or output file could not be read or written,
              2 bad command line. Timing targets are reported, never enforced.

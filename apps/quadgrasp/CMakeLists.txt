@@ -1,16 +1,24 @@
 # quadgrasp: the command line (plan, batch, pick). See docs/host-port.md.
+# The settings a plan is made with (options, config files, calibration files): shared with
+# quadgrasp-bench, so both read a cell's settings the same way.
+add_library(quadgrasp_plan_settings STATIC
+  arguments.cpp
+  config_file.cpp
+  plan_settings.cpp
+  downscale.cpp
+  calibration_file.cpp
+)
+target_include_directories(quadgrasp_plan_settings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(quadgrasp_plan_settings PUBLIC quadgrasp_calibration quadgrasp_core)
+target_compile_options(quadgrasp_plan_settings PRIVATE -Werror)
+
 add_executable(quadgrasp
   main.cpp
   help_text.cpp
-  arguments.cpp
   stderr_line.cpp
   output_names.cpp
   overlay_names.cpp
-  config_file.cpp
-  plan_settings.cpp
   frame_planner.cpp
-  downscale.cpp
-  calibration_file.cpp
   robot_grasp.cpp
   calibrate_command.cpp
   plan_outcome.cpp
@@ -23,6 +31,6 @@ add_executable(quadgrasp
   pick_sequence.cpp
   pick_over_can.cpp
 )
-target_link_libraries(quadgrasp PRIVATE quadgrasp_calibration quadgrasp_host quadgrasp_socketcan quadgrasp_hal quadgrasp_core)
+target_link_libraries(quadgrasp PRIVATE quadgrasp_plan_settings quadgrasp_calibration quadgrasp_host quadgrasp_socketcan quadgrasp_hal quadgrasp_core)
 target_compile_definitions(quadgrasp PRIVATE QUADGRASP_VERSION="${PROJECT_VERSION}")
 target_compile_options(quadgrasp PRIVATE -Werror)
