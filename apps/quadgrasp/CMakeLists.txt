@@ -1,4 +1,4 @@
-# quadgrasp: the command line (plan, batch, pick). See docs/host-port.md.
+# quadgrasp: the command line (plan, batch, pick, calibrate). See docs/host-port.md.
 # The settings a plan is made with (options, config files, calibration files): shared with
 # quadgrasp-bench, so both read a cell's settings the same way.
 add_library(quadgrasp_plan_settings STATIC
@@ -32,5 +32,5 @@ add_executable(quadgrasp
   pick_over_can.cpp
 )
 target_link_libraries(quadgrasp PRIVATE quadgrasp_plan_settings quadgrasp_calibration quadgrasp_host quadgrasp_socketcan quadgrasp_hal quadgrasp_core)
-target_compile_definitions(quadgrasp PRIVATE QUADGRASP_VERSION="${PROJECT_VERSION}")
 target_compile_options(quadgrasp PRIVATE -Werror)
+quadgrasp_install_programs(quadgrasp)

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "help_text.hpp"
 #include "quadgrasp/host/temporary_files.hpp"
+#include "quadgrasp/version.hpp"
 #include "stderr_line.hpp"
 
 using namespace quadgrasp::cli;
@@ -29,7 +30,7 @@ int dispatch(const std::vector<std::string>& words) {
     return 0;
   }
   if (command == "--version") {
-    std::printf("quadgrasp %s\n", QUADGRASP_VERSION);
+    std::printf("quadgrasp %s\n", quadgrasp::kVersion);
     return 0;
   }
   if (command == "plan") return run_plan(rest);
