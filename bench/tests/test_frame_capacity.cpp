@@ -22,7 +22,7 @@ std::string size(int width, int height) {
 
 }  // namespace
 
-TEST_CASE("--frame and --size above the frame capacity are refused, naming the build option") {
+TEST_CASE("a --frame or --size above the frame capacity is refused, naming the build option") {
   const std::string capacity = size(quadgrasp::kMaxWidth, quadgrasp::kMaxHeight);
   const std::string wide = size(quadgrasp::kMaxWidth + 1, 64);
   const std::string tall = size(64, quadgrasp::kMaxHeight + 1);

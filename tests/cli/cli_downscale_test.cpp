@@ -44,7 +44,7 @@ double mapped(double v, int n) { return n * v + (n - 1) / 2.0; }
 
 }  // namespace
 
-TEST_CASE("--downscale N plans the decimated frame and reports the original's pixels",
+TEST_CASE("plan --downscale N plans the decimated frame and reports the original's pixels",
           "[cli][downscale]") {
   ScratchDir dir;
   const Grey image = read_p5(kImage);
@@ -105,7 +105,7 @@ TEST_CASE("a frame above the capacity plans with --downscale", "[cli][downscale]
   CHECK(j["image"]["height"].number == 960);
 }
 
-TEST_CASE("--downscale takes a whole number 1..8", "[cli][downscale]") {
+TEST_CASE("plan --downscale takes a whole number 1..8", "[cli][downscale]") {
   ScratchDir dir;
   for (const char* bad : {"0", "9", "1.5", "two"}) {
     const CliRun r = run_cli({"plan", kImage, "--downscale", bad}, dir);
