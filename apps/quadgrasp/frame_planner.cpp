@@ -17,21 +17,21 @@ FramePlanner::FramePlanner()
     : workspace_(std::make_unique<Workspace>()), frame_pixels_(kMaxPixels) {}
 
 bool FramePlanner::plan_next(hal::Camera& camera, const std::string& path_for_errors,
-                             const PlanSettings& settings, PlanRecord& record) {
+                             const PlanSettings& settings, PlanRecord& record,
+                             std::uint32_t timeout_ms) {
   record = PlanRecord{};
   frame_ = ImageView{};
   const int n = settings.downscale;
-  // A file camera knows which file it read; another camera is named by the caller.
-  auto* files = dynamic_cast<host::FileCamera*>(&camera);
   if (n > 1 && capture_pixels_.empty()) capture_pixels_.resize(kMaxPixels * std::size_t(n * n));
-  if (files) files->set_max_frame(kMaxWidth * n, kMaxHeight * n);
   std::vector<std::uint8_t>& into = n > 1 ? capture_pixels_ : frame_pixels_;
   ImageView captured_frame;
-  const hal::CaptureStatus captured = camera.capture(into.data(), into.size(), captured_frame, 0);
+  const hal::CaptureStatus captured =
+      camera.capture(into.data(), into.size(), captured_frame, timeout_ms);
   if (captured == hal::CaptureStatus::EndOfStream) return false;
-  record.path = files ? files->current_path() : path_for_errors;
+  record.capture_status = captured;
+  record.path = path_for_errors;
   if (captured != hal::CaptureStatus::Ok) {
-    record.read_status = files ? files->last_read().status : host::PgmStatus::CannotOpen;
+    record.read_status = host::PgmStatus::CannotOpen;
     record.read_error = camera.error();
     if (captured == hal::CaptureStatus::FrameTooLarge)
       record.read_error += n > 1 ? "; or a larger --downscale N" : "; or plan with --downscale N";
@@ -59,6 +59,21 @@ bool FramePlanner::plan_next(hal::Camera& camera, const std::string& path_for_er
   if (settings.calibration && record.result.status == Status::Ok &&
       robot_grasp(*settings.calibration, record.result.grasp, robot))
     record.robot = robot;
+  return true;
+}
+
+// No dynamic_cast to tell the cameras apart: ports built without RTTI (ports/v4l2) have no
+// type information for it, and the cast crashed on a live camera.
+bool FramePlanner::plan_next(host::FileCamera& files, const PlanSettings& settings,
+                             PlanRecord& record) {
+  // --downscale N reads frames up to N times the capacity each way, decimated before planning.
+  files.set_max_frame(kMaxWidth * settings.downscale, kMaxHeight * settings.downscale);
+  if (!plan_next(files, std::string(), settings, record)) return false;
+  // A file camera knows which file it read and why it could not.
+  record.path = files.current_path();
+  if (!record.read) {
+    record.read_status = files.last_read().status;
+  }
   return true;
 }
 
