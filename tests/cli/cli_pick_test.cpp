@@ -57,7 +57,8 @@ TEST_CASE("pick without a scale or a gripper is a usage error; an unreachable CA
   ScratchDir dir;
   const CliRun no_scale = run_cli({"pick", kImage, "--sim"}, dir);
   CHECK(no_scale.status == 2);
-  CHECK(no_scale.err == "quadgrasp: error: pick: needs --mm-per-px S to turn the planned grasp into jaw widths\n");
+  CHECK(no_scale.err == "quadgrasp: error: pick: needs --mm-per-px S or --calibration FILE to turn "
+                      "the planned grasp into jaw widths\n");
   const CliRun no_gripper = run_cli({"pick", kImage, "--mm-per-px", "0.25"}, dir);
   CHECK(no_gripper.status == 2);
   CHECK(no_gripper.err_lines().size() == 1);
