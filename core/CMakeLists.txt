@@ -13,6 +13,7 @@ set(QUADGRASP_CORE_SOURCES
   src/finger_collision.cpp
   src/grasp_cost.cpp
   src/plan_preparation.cpp
+  src/candidate_store.cpp
   src/candidate_evaluation.cpp
   src/planner.cpp
   src/exhaustive_planner.cpp
@@ -32,13 +33,30 @@ function(quadgrasp_add_core target)
   target_compile_definitions(${target} PUBLIC ${ARGN})
 endfunction()
 
-set(QUADGRASP_MAX_FRAME "" CACHE STRING "Frame capacity WIDTHxHEIGHT of quadgrasp_core (default 1024x1024)")
+# The capacities of quadgrasp_core (config.hpp), for the whole build. Empty: config.hpp's
+# default. A preset or `-D` sets them; never CXXFLAGS (every user of the core must see the same).
+set(QUADGRASP_MAX_FRAME "" CACHE STRING "Frame capacity WIDTHxHEIGHT (default 1024x1024)")
+set(QUADGRASP_MAX_RUNS "" CACHE STRING "Runs per segmentation run table (default: one per 24 pixels)")
+set(QUADGRASP_MAX_BOUNDARY "" CACHE STRING "Boundary pixels of the part (default: 14 x (width + height))")
+set(QUADGRASP_MAX_NODES "" CACHE STRING "Quadtree windows of one plan (default 6144)")
+set(QUADGRASP_MAX_CANDIDATES "" CACHE STRING "Acceptable candidates stored per level (default 1024)")
+
+set(quadgrasp_capacities)
 if(QUADGRASP_MAX_FRAME MATCHES "^([0-9]+)x([0-9]+)$")
-  quadgrasp_add_core(quadgrasp_core QUADGRASP_MAX_WIDTH=${CMAKE_MATCH_1} QUADGRASP_MAX_HEIGHT=${CMAKE_MATCH_2})
-elseif(QUADGRASP_MAX_FRAME STREQUAL "")
-  quadgrasp_add_core(quadgrasp_core)
-else()
+  list(APPEND quadgrasp_capacities QUADGRASP_MAX_WIDTH=${CMAKE_MATCH_1} QUADGRASP_MAX_HEIGHT=${CMAKE_MATCH_2})
+elseif(NOT QUADGRASP_MAX_FRAME STREQUAL "")
   message(FATAL_ERROR "QUADGRASP_MAX_FRAME must look like 640x480, not '${QUADGRASP_MAX_FRAME}'")
 endif()
+foreach(capacity RUNS BOUNDARY NODES CANDIDATES)
+  set(value "${QUADGRASP_MAX_${capacity}}")
+  if(value MATCHES "^[1-9][0-9]*$")
+    list(APPEND quadgrasp_capacities QUADGRASP_MAX_${capacity}=${value})
+  elseif(NOT value STREQUAL "")
+    message(FATAL_ERROR "QUADGRASP_MAX_${capacity} must be a positive whole number, not '${value}'")
+  endif()
+endforeach()
+# Visible to directories that report or check the capacities of this build (bench/, ports/).
+set(QUADGRASP_CAPACITY_DEFINITIONS ${quadgrasp_capacities} CACHE INTERNAL "capacities of quadgrasp_core")
+quadgrasp_add_core(quadgrasp_core ${quadgrasp_capacities})
 
 quadgrasp_install_library(quadgrasp_core core HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)

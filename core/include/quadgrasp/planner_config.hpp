@@ -35,6 +35,12 @@ struct GripperModel {
   float clearance_px = 2.0f;      // extra opening beyond each contact while approaching
 };
 
+// The widest grasp the gripper can take: it opens `clearance` beyond each contact before it
+// closes, so a grasp must fit with both clearances inside the maximum opening.
+inline float grasp_opening_limit_px(const GripperModel& gripper) {
+  return gripper.max_opening_px - 2.0f * gripper.clearance_px;
+}
+
 // Weights of the paper's cost c = a*sigma_theta + b*|theta1-theta2| + c*d_cm over features
 // that are each normalised so that 1.0 is a marginally stable grasp (docs/algorithm.md).
 struct CostWeights {
@@ -54,6 +60,9 @@ struct PlannerConfig {
   float contact_band_px = 1.5f;       // finger band at the contact not checked for collision
   int max_level = 10;                 // deepest quadtree level searched (1 = bounding box)
   bool early_stopping = true;         // stop at the first level with a grasp (the paper)
+  // When centred pads collide, slide both along the jaw (the paper's off-centre grasp,
+  // section III), up to half the finger width less 1 px. False: centred pads only.
+  bool off_centre_fingers = true;
   // The work budget: first contacts one plan may examine. It bounds the worst case (a comb or a
   // noise texture otherwise fills the node pool) far above what real parts need: on the
   // development images no plan that found a grasp examined more than 907.
@@ -62,7 +71,7 @@ struct PlannerConfig {
 };
 
 // Status::Ok, or Status::InvalidConfig when a value is out of range (negative sizes, weights,
-// a bound <= 0, max_level outside 1..kMaxLevels, ...).
+// a bound <= 0, max_level outside 1..kMaxLevels, an opening not wider than both clearances...).
 Status validate(const PlannerConfig& config);
 
 }  // namespace quadgrasp

@@ -5,6 +5,12 @@
 
 namespace quadgrasp::canopen {
 
+// What the master commands first when it detects a fault (docs/canopen.md, "Safe state").
+enum class SafeStop : std::uint8_t {
+  QuickStop,        // controlword 0x0002: the drive ramps down on its quick-stop deceleration
+  HaltThenDisable,  // controlword 0x010F (halt), stopped, then 0x0006 (Shutdown): no torque
+};
+
 struct MasterConfig {
   std::uint8_t node = 12;          // the drive's node id, 1..127
   std::uint8_t master_node = 0x7F; // the id our own heartbeat is produced under (0x700 + id)
@@ -31,22 +37,40 @@ struct MasterConfig {
   float homing_speed_mm_s = 20.0f;
   std::uint32_t homing_timeout_ms = 10000;
 
+  // Supervision while idle or holding a part: TPDO1 carries statusword + position actual,
+  // event-driven (sent on change, no more often than the inhibit time, and at least every
+  // event time). A drive that refuses the mapping is polled by SDO every idle_poll_ms instead.
+  bool use_tpdo = true;
+  std::uint16_t tpdo_inhibit_100us = 50;  // 5 ms
+  std::uint16_t tpdo_event_ms = 100;
+  std::uint32_t idle_poll_ms = 20;        // fallback polling; 0: no supervision by polling
+
+  // Before anything moves: the device must be a CiA 402 drive (0x1000), and, when these are
+  // not 0, the identity (0x1018/1 vendor, /2 product code) must match.
+  std::uint32_t expected_vendor_id = 0;
+  std::uint32_t expected_product_code = 0;
+
   // Request deadlines and retry bounds: nothing waits forever.
   std::uint32_t sdo_timeout_ms = 50;
   bool reset_communication = true;   // NMT reset communication first, then wait for boot-up
   std::uint32_t boot_timeout_ms = 1000;
   std::uint8_t fault_reset_tries = 3;
+  std::uint32_t fault_reset_wait_ms = 100;  // between a fault reset and the next look at the drive
   std::uint8_t max_enable_steps = 16;  // statusword reads on the way to Operation Enabled
   std::uint32_t poll_interval_ms = 5;  // statusword / position polling during motion
   std::uint32_t ack_timeout_ms = 200;  // set-point acknowledge after a new set-point
   std::uint32_t motion_margin_ms = 1000;  // added to distance / speed for a move's time limit
-  std::uint32_t send_timeout_us = 2000;
 
   // Grasp decision (libfranka-like): jaws count as stopped once they moved less than
   // still_mm during settle_ms; within closed_tolerance_mm of min_width_mm means "no part".
   float still_mm = 0.05f;
   std::uint32_t settle_ms = 50;
   float closed_tolerance_mm = 0.5f;
+
+  // Faults.
+  SafeStop safe_stop = SafeStop::QuickStop;
+  std::uint32_t safe_stop_timeout_ms = 500;  // HaltThenDisable: longest wait for "stopped"
+  bool emcy_warnings_fatal = false;  // EMCY with error register 0, or a CAN warning code
 };
 
 // Null when the configuration is usable, else a phrase naming the bad field.

@@ -5,14 +5,20 @@
 
 #include "quadgrasp/socketcan/fd_can_transport.hpp"
 
+struct can_filter;
+
 namespace quadgrasp::socketcan {
 
 // Which frames a socket receives (besides error frames).
 enum class CanRole : std::uint8_t {
-  Master,  // a master of node N: its SDO answers, EMCY and heartbeat
+  Master,  // a master of node N: its SDO answers, EMCY, heartbeat and TPDO1
   Device,  // node N itself: NMT, its SDO requests, and every heartbeat (to watch the master's)
   Monitor, // everything
 };
+
+// The CAN_RAW receive filters of `role` for node `node`, written into `filters` (room for 4);
+// returns how many (0: receive everything).
+int receive_filters(std::uint8_t node, CanRole role, struct can_filter* filters);
 
 // Opens `iface` for `role` of node `node`. On failure returns false and writes one line for a
 // person into `error` (no such interface; no CAN support in the kernel; permission denied ...).
