@@ -9,6 +9,7 @@ namespace quadgrasp::cli {
 int run_plan(const std::vector<std::string>& words);
 int run_batch(const std::vector<std::string>& words);
 int run_pick(const std::vector<std::string>& words);
+int run_calibrate(const std::vector<std::string>& words);
 int run_watch(const std::vector<std::string>& words);
 
 }  // namespace quadgrasp::cli

@@ -2,10 +2,13 @@
 # and a gripper simulated in software.
 add_library(quadgrasp_host STATIC
   src/pgm_reader.cpp
+  src/output_target.cpp
+  src/temporary_files.cpp
   src/atomic_file.cpp
   src/pnm_writer.cpp
   src/canvas.cpp
   src/overlay.cpp
+  src/box_decimation.cpp
   src/file_camera.cpp
   src/simulated_gripper.cpp
 )
