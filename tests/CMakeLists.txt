@@ -9,7 +9,7 @@ target_link_libraries(quadgrasp_test_main PUBLIC Catch2::Catch2)
 set(QUADGRASP_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 # One folder per room of the product.
-foreach(room core host socketcan cli determinism)
+foreach(room core host socketcan cli pick determinism)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()
