@@ -14,6 +14,8 @@ add_executable(quadgrasp
   batch_command.cpp
   pick_command.cpp
   pick_sequence.cpp
+  pick_settings.cpp
+  pick_on_master.cpp
   pick_over_can.cpp
 )
 target_link_libraries(quadgrasp PRIVATE quadgrasp_host quadgrasp_socketcan quadgrasp_hal quadgrasp_core)

@@ -18,6 +18,10 @@ std::string trim(const std::string& text) {
 
 }  // namespace
 
+std::string setting_name(const Setting& s) {
+  return s.origin.rfind("--", 0) == 0 ? s.origin : s.origin + ": " + s.key;
+}
+
 std::vector<Setting> read_config_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw CliError(path + ": " + std::strerror(errno));

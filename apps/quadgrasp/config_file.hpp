@@ -13,6 +13,9 @@ struct Setting {
   std::string origin;
 };
 
+// How a setting is named in messages: "--bound", or "cell.conf:3: bound".
+std::string setting_name(const Setting& setting);
+
 // Throws CliError naming the file (and line) on any problem.
 std::vector<Setting> read_config_file(const std::string& path);
 

@@ -10,6 +10,7 @@
 #include "help_text.hpp"
 #include "pick_over_can.hpp"
 #include "pick_sequence.hpp"
+#include "pick_settings.hpp"
 #include "plan_outcome.hpp"
 #include "quadgrasp/host/file_camera.hpp"
 #include "quadgrasp/host/simulated_gripper.hpp"
@@ -21,16 +22,14 @@ namespace {
 struct PickCommand {
   std::string image;
   PlanSettingsBuilder settings;
+  PickSettingsBuilder gripper;
   bool simulated = false;
   std::optional<CanTarget> can;
-  float speed_mm_s = 50.0f;
-  float force = 0.5f;
-  float epsilon_mm = 1.0f;
-  std::uint32_t timeout_ms = 5000;
-  float stroke_mm = 100.0f;
-  std::optional<float> part_width_mm;
+  std::optional<float> part_width_mm;  // simulated gripper only
   bool no_part = false;
 };
+
+constexpr float kSimulatedStrokeMm = 100.0f;
 
 float positive(const std::string& option, const std::string& text) {
   const double v = parse_number(option, text);
@@ -46,7 +45,7 @@ bool parse(const std::vector<std::string>& words, PickCommand& command) {
       std::fputs(kPickHelp, stdout);
       return false;
     }
-    if (command.settings.take(word, arguments)) continue;
+    if (command.settings.take(word, arguments) || command.gripper.take(word, arguments)) continue;
     if (word == "--sim") {
       command.simulated = true;
     } else if (word == "--can") {
@@ -56,20 +55,6 @@ bool parse(const std::vector<std::string>& words, PickCommand& command) {
     } else if (word == "--node") {
       if (!command.can) command.can = CanTarget{};
       command.can->node = int(parse_integer(word, arguments.value(word), 1, 127));
-    } else if (word == "--speed") {
-      command.speed_mm_s = positive(word, arguments.value(word));
-    } else if (word == "--force") {
-      command.force = positive(word, arguments.value(word));
-      if (command.force > 1.0f) throw CliError("--force: a share of the maximum, 0..1");
-    } else if (word == "--epsilon") {
-      const std::string text = arguments.value(word);
-      const double v = parse_number(word, text);
-      if (v < 0.0) throw CliError(word + ": " + text + " must be zero or more");
-      command.epsilon_mm = float(v);
-    } else if (word == "--timeout-ms") {
-      command.timeout_ms = std::uint32_t(parse_integer(word, arguments.value(word), 1, 600000));
-    } else if (word == "--stroke") {
-      command.stroke_mm = positive(word, arguments.value(word));
     } else if (word == "--part-width") {
       command.part_width_mm = positive(word, arguments.value(word));
     } else if (word == "--no-part") {
@@ -106,6 +91,8 @@ int run_pick(const std::vector<std::string>& words) {
   const PlanSettings settings = command.settings.resolve();
   if (settings.mm_per_px <= 0.0)
     throw CliError("pick: needs --mm-per-px S to turn the planned grasp into jaw widths");
+  // Every gripper value is checked before the image is planned or the gripper touched.
+  const PickSettings gripper = command.gripper.resolve(command.settings.config_path(), bool(command.can));
 
   FramePlanner planner;
   host::FileCamera camera({command.image});
@@ -125,22 +112,33 @@ int run_pick(const std::vector<std::string>& words) {
   PickJob job;
   job.approach_width_mm =
       float((g.width_px + 2.0 * settings.config.gripper.clearance_px) * scale);
-  job.grasp = hal::GraspRequest{float(g.width_px * scale), command.speed_mm_s, command.force,
-                                command.epsilon_mm, command.epsilon_mm, command.timeout_ms};
+  job.grasp = hal::GraspRequest{float(g.width_px * scale), gripper.speed_mm_s, gripper.force,
+                                gripper.epsilon_mm, gripper.epsilon_mm, gripper.timeout_ms};
   print_pose(g, scale, job);
-  if (command.can) return pick_over_can(*command.can, job);
+  if (command.can) return pick_over_can(*command.can, gripper, job);
 
   host::SimulatedGripperConfig simulated;
-  simulated.stroke_mm = command.stroke_mm;
-  simulated.max_speed_mm_s = std::max(200.0f, command.speed_mm_s);
+  simulated.stroke_mm = gripper.stroke_mm.value_or(kSimulatedStrokeMm);
+  simulated.max_speed_mm_s = std::max(200.0f, gripper.speed_mm_s);
   simulated.part_width_mm =
       command.no_part ? -1.0f : command.part_width_mm.value_or(job.grasp.width_mm);
-  host::SimulatedGripper gripper(simulated);
+  host::SimulatedGripper simulated_gripper(simulated);
   std::printf("gripper     simulated, stroke %.1f mm\n", simulated.stroke_mm);
   std::uint64_t clock_us = 0;
-  const PickReport report =
-      run_pick_sequence(gripper, job, [&clock_us] { return clock_us += 1000; });
-  return print_pick_report(report, gripper.log());
+  // The simulated gripper's action runs while its jaws move; its clock is simulated too.
+  const FinishAction finish = [&](std::uint32_t limit_ms) {
+    const std::uint64_t end_us = clock_us + limit_ms * 1000ull;
+    while (simulated_gripper.step(clock_us += 1000).moving)
+      if (clock_us >= end_us) return false;
+    return true;
+  };
+  const PickReport report = run_pick_sequence(simulated_gripper, job, finish);
+  // Nothing outlives this program here; a release shows in the log what --can would do.
+  if (gripper.on_exit == canopen::ExitPolicy::Release && report.state.referenced &&
+      simulated_gripper.release(std::min(gripper.release_width_mm.value_or(job.approach_width_mm), simulated.stroke_mm),
+                                gripper.speed_mm_s))
+    finish(kActionLimitMs);
+  return print_pick_report(report, simulated_gripper.log());
 }
 
 }  // namespace quadgrasp::cli

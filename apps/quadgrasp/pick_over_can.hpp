@@ -3,6 +3,7 @@
 #include <string>
 
 #include "pick_sequence.hpp"
+#include "pick_settings.hpp"
 
 namespace quadgrasp::cli {
 
@@ -11,7 +12,8 @@ struct CanTarget {
   int node = 0;           // CANopen node id 1..127
 };
 
-// Runs `job` on the gripper at `target` and prints the report; returns the exit status.
-int pick_over_can(const CanTarget& target, const PickJob& job);
+// Brings the gripper at `target` up once, runs `job`, leaves the drive as settings.on_exit
+// says, and prints the report; returns the exit status.
+int pick_over_can(const CanTarget& target, const PickSettings& settings, const PickJob& job);
 
 }  // namespace quadgrasp::cli

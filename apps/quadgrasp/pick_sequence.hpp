@@ -1,7 +1,8 @@
 #pragma once
-// The pick itself, for any hal::Gripper: reference, open to the approach width, close on the
-// part, wait for the outcome. Time comes from the caller (a simulated clock, or a real one that
-// sleeps between steps), so the same sequence drives the simulated and the CAN gripper.
+// The pick itself, for any hal::Gripper: reference (unless the port already did), open to the
+// approach width, close on the part, wait for the outcome. How an action is waited for belongs
+// to the port (a simulated clock, or a real one that sleeps between steps), so the same
+// sequence drives the simulated and the CAN gripper.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -21,9 +22,14 @@ struct PickReport {
   std::string failed_step;  // empty when every command was accepted and finished in time
 };
 
-// `next_time_us` returns the time for the next step() (it may sleep until then).
-PickReport run_pick_sequence(hal::Gripper& gripper, const PickJob& job,
-                             const std::function<std::uint64_t()>& next_time_us);
+// Steps the gripper until the action it was just given has ended, for at most `limit_ms`;
+// false when it had not ended by then.
+using FinishAction = std::function<bool(std::uint32_t limit_ms)>;
+
+// No single action of a parallel gripper takes this long; past it the device is not answering.
+constexpr std::uint32_t kActionLimitMs = 120u * 1000u;
+
+PickReport run_pick_sequence(hal::Gripper& gripper, const PickJob& job, const FinishAction& finish);
 
 // Prints the gripper's log and the outcome; returns the exit status (0 gripped, 1 no part,
 // 3 a gripper fault).

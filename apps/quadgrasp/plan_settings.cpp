@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "cli_error.hpp"
+#include "pick_settings.hpp"
 
 namespace quadgrasp::cli {
 namespace {
@@ -17,9 +18,7 @@ struct Lengths {
   std::optional<Length> max_opening, finger_width, finger_depth, clearance;
 };
 
-std::string name_of(const Setting& s) {
-  return s.origin.rfind("--", 0) == 0 ? s.origin : s.origin + ": " + s.key;
-}
+std::string name_of(const Setting& s) { return setting_name(s); }
 
 Length parse_length(const Setting& s, bool zero_allowed) {
   std::string text = s.value;
@@ -157,8 +156,10 @@ PlanSettings PlanSettingsBuilder::resolve() const {
   PlanSettings settings;
   settings.exhaustive = exhaustive_;
   Lengths lengths;
+  // One cell file serves plan and pick: the pick's gripper keys are pick_settings.cpp's.
   if (!config_path_.empty())
-    for (const Setting& s : read_config_file(config_path_)) apply(s, settings, lengths);
+    for (const Setting& s : read_config_file(config_path_))
+      if (!is_pick_setting_key(s.key)) apply(s, settings, lengths);
   for (const Setting& s : command_line_) apply(s, settings, lengths);
   GripperModel& g = settings.config.gripper;
   const double scale = settings.mm_per_px;

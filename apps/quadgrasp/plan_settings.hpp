@@ -25,6 +25,8 @@ class PlanSettingsBuilder {
   bool take(const std::string& option, Arguments& arguments);
   // Applies the config file, then the command line; throws CliError naming the bad setting.
   PlanSettings resolve() const;
+  // The --config file, "" when none (pick reads its gripper keys from it too).
+  const std::string& config_path() const { return config_path_; }
 
  private:
   std::string config_path_;

@@ -5,6 +5,7 @@ if(TARGET quadgrasp_socketcan AND TARGET quadgrasp)
   add_executable(pick_tests
     test_pick_over_master.cpp
     ${pick_app}/pick_sequence.cpp
+    ${pick_app}/pick_on_master.cpp
   )
   target_include_directories(pick_tests PRIVATE ${pick_app} ${CMAKE_CURRENT_SOURCE_DIR}/../socketcan)
   target_link_libraries(pick_tests PRIVATE quadgrasp_socketcan quadgrasp_gripper_sim quadgrasp_test_main)
