@@ -70,3 +70,76 @@ TEST_CASE("pick without a scale or a gripper is a usage error; an unreachable CA
   CHECK(bad_node.status == 2);
   CHECK(bad_node.err == "quadgrasp: error: --node: 200 is out of range (1..127)\n");
 }
+
+TEST_CASE("pick --on-exit release shows the release in the simulated log; hold is the default", "[cli][pick]") {
+  ScratchDir dir;
+  const CliRun hold = run_cli({"pick", kImage, "--mm-per-px", "0.25", "--sim"}, dir);
+  CHECK(hold.status == 0);
+  CHECK(hold.out.find("release to") == std::string::npos);
+  const CliRun release =
+      run_cli({"pick", kImage, "--mm-per-px", "0.25", "--sim", "--on-exit", "release", "--release-width", "45"}, dir);
+  INFO(release.out << release.err);
+  CHECK(release.status == 0);
+  CHECK(release.out.find("release to 45.00 mm") != std::string::npos);
+}
+
+// Bad gripper values are bad input: exit 2 and one line naming the option, before any CAN
+// interface is opened (qgtest9 does not exist: reaching it would be exit 3).
+TEST_CASE("pick: bad gripper values exit 2 naming the option, not a gripper fault", "[cli][pick]") {
+  ScratchDir dir;
+  const std::vector<std::string> can = {"pick", kImage, "--mm-per-px", "0.25", "--can", "qgtest9", "--node", "5"};
+  struct Case {
+    std::vector<std::string> options;
+    std::string message;
+  };
+  const Case cases[] = {
+      {{"--on-exit", "drop"}, "quadgrasp: error: --on-exit: 'drop' is not one of hold, release\n"},
+      {{"--counts-per-mm", "0"}, "quadgrasp: error: --counts-per-mm: 0 must be more than zero\n"},
+      {{"--homing-method", "300"}, "quadgrasp: error: --homing-method: 300 is out of range (-128..127)\n"},
+      {{"--speed", "100"},
+       "quadgrasp: error: --speed 100: more than the gripper's maximum speed, --max-speed 80\n"},
+      {{"--speed", "30", "--max-speed", "20"},
+       "quadgrasp: error: --speed 30: more than the gripper's maximum speed, --max-speed 20\n"},
+      {{"--release-width", "90"}, "quadgrasp: error: --release-width 90: wider than the stroke of 70 mm\n"},
+      {{"--counts-per-mm", "4e7"},
+       "quadgrasp: error: the stroke of 70 mm at --counts-per-mm 4e7 is 2800000000 counts, more than a 32-bit "
+       "target position (0x607A) holds (2147483647)\n"},
+      {{"--stroke", "60", "--counts-per-mm", "4e7"},
+       "quadgrasp: error: --stroke 60 at --counts-per-mm 4e7 is 2400000000 counts, more than a 32-bit target "
+       "position (0x607A) holds (2147483647)\n"},
+      {{"--heartbeat-timeout-ms", "20"},
+       "quadgrasp: error: pick --can: gripper settings: drive heartbeat timeout must exceed its period (both > 0)\n"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = can;
+    args.insert(args.end(), c.options.begin(), c.options.end());
+    const CliRun r = run_cli(args, dir);
+    INFO(c.options[0] << ": " << r.out << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err == c.message);
+  }
+}
+
+TEST_CASE("pick: gripper values from the config file, named by file and line; the command line wins",
+          "[cli][pick]") {
+  ScratchDir dir;
+  const std::string conf = dir.file("cell.conf");
+  write_bytes(conf, "# the cell\nmax-opening = 160\non-exit = release\nrelease-width = 44\ncounts-per-mm = -3\n");
+  const CliRun bad = run_cli({"pick", kImage, "--mm-per-px", "0.25", "--config", conf, "--sim"}, dir);
+  CHECK(bad.status == 2);
+  CHECK(bad.err == "quadgrasp: error: " + conf + ":5: counts-per-mm: -3 must be more than zero\n");
+  write_bytes(conf, "on-exit = release\nrelease-width = 44\ncounts-per-mm = 2000\n");
+  const CliRun from_file = run_cli({"pick", kImage, "--mm-per-px", "0.25", "--config", conf, "--sim"}, dir);
+  INFO(from_file.out << from_file.err);
+  CHECK(from_file.status == 0);
+  CHECK(from_file.out.find("release to 44.00 mm") != std::string::npos);
+  const CliRun overridden =
+      run_cli({"pick", kImage, "--mm-per-px", "0.25", "--config", conf, "--on-exit", "hold", "--sim"}, dir);
+  CHECK(overridden.status == 0);
+  CHECK(overridden.out.find("release to") == std::string::npos);
+  // plan reads the same cell file and leaves the pick's keys to pick.
+  write_bytes(conf, "max-opening = 160\non-exit = release\nspeed = 20\n");
+  const CliRun plan = run_cli({"plan", kImage, "--config", conf}, dir);
+  CHECK(plan.status == 0);
+  CHECK(plan.err.empty());
+}
