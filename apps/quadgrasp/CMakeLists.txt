@@ -21,3 +21,13 @@ add_executable(quadgrasp
 target_link_libraries(quadgrasp PRIVATE quadgrasp_host quadgrasp_socketcan quadgrasp_hal quadgrasp_core)
 target_compile_definitions(quadgrasp PRIVATE QUADGRASP_VERSION="${PROJECT_VERSION}")
 target_compile_options(quadgrasp PRIVATE -Werror)
+
+# A fully static copy for the minimal initramfs of the QEMU vcan stage, which runs
+# `quadgrasp pick --can` on a real kernel CAN stack (scripts/stages/40-vcan-qemu.sh).
+if(QUADGRASP_STATIC_CAN_TOOLS)
+  get_target_property(quadgrasp_sources quadgrasp SOURCES)
+  add_executable(quadgrasp-static ${quadgrasp_sources})
+  target_link_libraries(quadgrasp-static PRIVATE quadgrasp_host quadgrasp_socketcan quadgrasp_hal quadgrasp_core)
+  target_compile_definitions(quadgrasp-static PRIVATE QUADGRASP_VERSION="${PROJECT_VERSION}")
+  target_link_options(quadgrasp-static PRIVATE -static)
+endif()

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # A real SocketCAN run: the gripper simulator and the CANopen master as two programs on vcan0,
-# with can-utils' candump as an independent witness of the frames on the bus.
+# with can-utils' candump as an independent witness of the frames on the bus; then the whole
+# `quadgrasp pick --can` (plan a real image, bring up, open, close, leave by --on-exit), with
+# candump and the simulator's own state report (SIGUSR1) witnessing what the drive does after
+# the program has ended.
 # This machine's kernel has no CAN, so a stock Debian kernel (which has it) boots under QEMU with
 # a small initramfs (docs: vcan-qemu recipe). Where this host can create vcan itself, the same
 # checks run natively instead. Prints "SKIPPED: <reason>" and exits 0 when neither is possible;
@@ -20,8 +23,8 @@ trap 'rm -rf "$WORK"' EXIT
 write_checks() {
   cat > "$1" <<'CHECKS'
 #!/bin/sh
-# usage: checks.sh BINDIR IFACE LOGDIR
-BIN=$1; IF=$2; LOG=$3
+# usage: checks.sh BINDIR IFACE LOGDIR IMAGE MM_PER_PX PART_MM
+BIN=$1; IF=$2; LOG=$3; IMAGE=$4; SCALE=$5; PART=$6
 pass=0; failed=0
 # One emulated CPU runs three programs: allow for scheduling stalls a real controller would not have.
 SLACK="--sdo-timeout-ms 500 --heartbeat-timeout-ms 1000 --drive-consumer-timeout-ms 1500"
@@ -67,6 +70,53 @@ out=$("$BIN/quadgrasp-can-gripper" $SLACK --iface qgnosuch0 --node 12 status 2>&
 echo "$out"
 [ $rc -eq 3 ] && echo "$out" | grep -q "no such network interface" && ok "missing interface explained" || bad "missing interface: rc=$rc"
 
+
+# --- quadgrasp pick --can: the planned width is the part's width ($PART mm at $SCALE mm/px) ---
+# The drive's state after the program has ended, as the simulator itself reports it.
+sim_state() {
+  kill -USR1 "$sim" 2>/dev/null; sleep 0.3
+  grep "quadgrasp-gripper-sim: state:" "$LOG/sim.log" | tail -1
+}
+# Frames on the bus from line $1 of the candump log on.
+frames_since() { tail -n +"$1" "$LOG/candump.log"; }
+# Longer than --drive-consumer-timeout-ms (1.5 s): a drive still watching us reacts by then.
+AFTER_EXIT=2.5
+PICK="$BIN/quadgrasp pick $IMAGE --mm-per-px $SCALE --can $IF --node 12 $SLACK"
+# "STATE, jaws at W mm" with W within 0.05 mm of $2
+state_is() {
+  w=$(echo "$1" | sed -n "s/.*: drive $2, jaws at \([0-9.]*\) mm$/\1/p")
+  [ -n "$w" ] && awk -v a="$w" -v b="$3" 'BEGIN { d = a - b; exit !(d < 0.05 && d > -0.05) }'
+}
+
+start_sim --part-width "$PART"
+mark=$(($(wc -l < "$LOG/candump.log") + 1))
+out=$($PICK 2>&1); rc=$?
+echo "$out"
+[ $rc -eq 0 ] && echo "$out" | grep -q "^result      gripped at" && ok "pick --can: gripped, exit 0" || bad "pick --can: rc=$rc"
+echo "$out" | grep -q "^on exit     hold: " && ok "pick --can: on exit hold is the default" || bad "pick --can: no hold report"
+sleep $AFTER_EXIT
+state=$(sim_state); echo "$state"
+frames_since $mark | grep -q " $IF 08C#3081" && bad "hold: EMCY 0x8130 after the program ended" || ok "hold: no EMCY 0x8130 after the program ended"
+state_is "$state" "operation enabled, nmt operational" "$PART" && ok "hold: drive still enabled on the part" || bad "hold: drive state after exit"
+stop_sim
+
+start_sim --part-width "$PART"
+mark=$(($(wc -l < "$LOG/candump.log") + 1))
+out=$($PICK --on-exit release --release-width 50 2>&1); rc=$?
+echo "$out"
+[ $rc -eq 0 ] && echo "$out" | grep -q "^on exit     release: jaws at 50.000 mm" && ok "pick --can --on-exit release: exit 0" || bad "release: rc=$rc"
+sleep $AFTER_EXIT
+state=$(sim_state); echo "$state"
+frames_since $mark | grep -q " $IF 08C#" && bad "release: EMCY after the program ended" || ok "release: no EMCY after the program ended"
+state_is "$state" "ready to switch on, nmt operational" 50 && ok "release: jaws open, drive disabled" || bad "release: drive state after exit"
+stop_sim
+
+start_sim --part-width none
+out=$($PICK 2>&1); rc=$?
+echo "$out"
+[ $rc -eq 1 ] && echo "$out" | grep -q "^result      no part" && ok "pick --can, nothing between the jaws: exit 1" || bad "pick no part: rc=$rc"
+stop_sim
+
 sleep 0.2
 kill "$dump" 2>/dev/null; wait "$dump" 2>/dev/null
 # The witness: frames as the kernel's CAN layer carried them.
@@ -84,15 +134,23 @@ CHECKS
 build_host || fail "host build failed"
 cmake -S . -B "$HOST_BUILD_DIR" -DQUADGRASP_STATIC_CAN_TOOLS=ON >/dev/null || fail "cmake (static CAN tools) failed"
 cmake --build "$HOST_BUILD_DIR" -j"$(nproc)" --target quadgrasp-gripper-sim-static quadgrasp-can-gripper-static \
-  >/dev/null || fail "building the static CAN programs failed"
+  quadgrasp-static >/dev/null || fail "building the static CAN programs failed"
 BIN_DIR=$HOST_BUILD_DIR/ports/socketcan
+# The pick's image, and the part's true width: what the planner measures on it (the host's plan).
+PICK_IMAGE=tests/data/images/mpeg7/bottle-01.pgm
+PICK_SCALE=0.25
+PICK_PART=$("$HOST_BUILD_DIR/apps/quadgrasp/quadgrasp" pick "$PICK_IMAGE" --mm-per-px $PICK_SCALE --sim |
+            sed -n 's/.* px = \([0-9.]*\) mm, open to .*/\1/p')
+[ -n "$PICK_PART" ] || fail "cannot plan $PICK_IMAGE on the host"
 
 # --- a host that has CAN itself: run natively ---------------------------------------------
 if command -v ip >/dev/null && ip link add dev qgvcan0 type vcan 2>/dev/null; then
   ip link set up qgvcan0
   need_packages can-utils || fail "cannot install can-utils"
   write_checks "$WORK/checks.sh"
-  sh "$WORK/checks.sh" "$BIN_DIR" qgvcan0 "$WORK" | tee "$WORK/result.log"
+  mkdir -p "$WORK/bin"
+  cp "$BIN_DIR"/quadgrasp-gripper-sim "$BIN_DIR"/quadgrasp-can-gripper "$HOST_BUILD_DIR/apps/quadgrasp/quadgrasp" "$WORK/bin/"
+  sh "$WORK/checks.sh" "$WORK/bin" qgvcan0 "$WORK" "$PICK_IMAGE" $PICK_SCALE "$PICK_PART" | tee "$WORK/result.log"
   ip link del dev qgvcan0
   grep -q "^QUADGRASP-VCAN-RESULT: PASS" "$WORK/result.log" || fail "vcan checks on this host"
   exit 0
@@ -136,6 +194,8 @@ for m in can can-dev vcan can-raw; do
 done
 cp "$BIN_DIR/quadgrasp-gripper-sim-static" "$R/bin/quadgrasp-gripper-sim"
 cp "$BIN_DIR/quadgrasp-can-gripper-static" "$R/bin/quadgrasp-can-gripper"
+cp "$HOST_BUILD_DIR/apps/quadgrasp/quadgrasp-static" "$R/bin/quadgrasp"
+cp "$PICK_IMAGE" "$R/pick.pgm"
 cp "$(command -v candump)" "$R/bin/candump"
 ldd_out=$(ldd "$(command -v candump)" 2>&1 || true)
 for lib in $(echo "$ldd_out" | grep -o '/[^ ]*'); do
@@ -150,9 +210,10 @@ mount -t proc proc /proc; mount -t sysfs sys /sys; mount -t devtmpfs dev /dev
 exec </dev/console >/dev/console 2>&1
 for m in can can-dev vcan can-raw; do insmod /lib/can/$m.ko || echo "insmod $m failed"; done
 ip link add dev vcan0 type vcan && ip link set up vcan0
-sh /checks.sh /bin vcan0 /log
+sh /checks.sh /bin vcan0 /log /pick.pgm PICK_SCALE PICK_PART
 poweroff -f
 INIT
+sed -i "s|PICK_SCALE PICK_PART|$PICK_SCALE $PICK_PART|" "$R/init"
 chmod +x "$R/init" "$R/checks.sh"
 (cd "$R" && find . | cpio -o -H newc --quiet | gzip -1) > "$WORK/initrd.gz" || fail "building the initramfs"
 
@@ -162,7 +223,7 @@ timeout --kill-after=10 300 qemu-system-x86_64 -machine q35,accel=tcg -cpu max -
   -display none -no-reboot -serial "file:$WORK/console.log" -kernel "$vmlinuz" -initrd "$WORK/initrd.gz" \
   -append "console=ttyS0 quiet panic=-1" </dev/null
 qemu_rc=$?
-grep -E "^(vcan check|gripped|no_part|ok width|quadgrasp-|candump:|QUADGRASP-VCAN-RESULT)" "$WORK/console.log" | tr -d '\r'
+grep -E "^(vcan check|gripped|no_part|ok width|quadgrasp-|grasp pose|gripper  |result  |on exit  |candump:|QUADGRASP-VCAN-RESULT)" "$WORK/console.log" | tr -d '\r'
 echo "QEMU ($kernel_pkg) ran $(( $(date +%s) - start )) s, exit $qemu_rc"
 [ $qemu_rc -eq 124 ] && fail "QEMU timed out after 300 s"
 grep -q "^QUADGRASP-VCAN-RESULT: PASS" <(tr -d '\r' < "$WORK/console.log") || fail "vcan checks under QEMU"

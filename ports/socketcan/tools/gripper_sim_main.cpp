@@ -1,6 +1,7 @@
 // quadgrasp-gripper-sim: a simulated CiA 402 gripper on a SocketCAN interface, so the master
 // (quadgrasp-can-gripper, quadgrasp pick --can) can be tried on a virtual CAN bus.
 // Exit status: 0 stopped by SIGINT/SIGTERM or --duration-s, 2 bad arguments, 3 interface error.
+// SIGUSR1 prints the drive's state on stderr (as at exit): what a master left behind.
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -13,7 +14,15 @@
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
+volatile std::sig_atomic_t g_report = 0;
 void on_signal(int) { g_stop = 1; }
+void on_report_signal(int) { g_report = 1; }
+
+void report_state(const quadgrasp::gripper_sim::Cia402GripperSim& sim, const char* when) {
+  std::fprintf(stderr, "quadgrasp-gripper-sim: %s: drive %s, nmt %s, jaws at %.2f mm\n", when,
+               quadgrasp::canopen::cia402::drive_state_name(sim.drive_state()),
+               quadgrasp::canopen::nmt_state_name(sim.nmt_state()), sim.width_mm());
+}
 
 const char kUsage[] =
     "usage: quadgrasp-gripper-sim --iface IFACE [--node N] [--part-width MM|none] [--start-width MM]\n"
@@ -92,6 +101,7 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  std::signal(SIGUSR1, on_report_signal);
 
   gripper_sim::Cia402GripperSim sim(config);
   if (boot_fault) sim.faults().boot_fault_resets = 1;
@@ -105,6 +115,10 @@ int main(int argc, char** argv) {
   while (!g_stop) {
     const std::uint64_t now = clock.now_us();
     if (end != 0 && now >= end) break;
+    if (g_report) {
+      g_report = 0;
+      report_state(sim, "state");
+    }
     while (bus.receive(frame, 0) == hal::TransportStatus::Ok) sim.on_frame(frame, now);
     sim.step(now);
     while (sim.pop(frame)) {
@@ -116,6 +130,6 @@ int main(int argc, char** argv) {
     }
     bus.wait_readable(1000);
   }
-  std::fprintf(stderr, "quadgrasp-gripper-sim: stopped, jaws at %.2f mm\n", sim.width_mm());
+  report_state(sim, "stopped");
   return 0;
 }
