@@ -31,3 +31,13 @@ add_library(quadgrasp_gripper_sim STATIC
 target_include_directories(quadgrasp_gripper_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
 target_link_libraries(quadgrasp_gripper_sim PUBLIC quadgrasp_canopen)
 target_compile_options(quadgrasp_gripper_sim PRIVATE -fno-exceptions ${no_rtti} -Werror)
+
+# The pick rehearsed without hardware: the master and the simulated drive on an in-memory bus
+# with simulated time, writing a transcript. The Cortex-M7 firmware and a host program run it;
+# CI compares what they print (ports/cortex-m7, tests/pick, scripts/stages/50-cross.sh).
+add_library(quadgrasp_pick_rehearsal STATIC
+  sim/src/in_memory_bus.cpp
+  sim/src/pick_rehearsal.cpp
+)
+target_link_libraries(quadgrasp_pick_rehearsal PUBLIC quadgrasp_gripper_sim)
+target_compile_options(quadgrasp_pick_rehearsal PRIVATE -fno-exceptions ${no_rtti} -Werror)

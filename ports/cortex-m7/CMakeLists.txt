@@ -47,3 +47,11 @@ endfunction()
 
 add_cortex_m7_image(quadgrasp-cortex-m7-example main.cpp cortex_m7_example.ld)
 add_cortex_m7_image(quadgrasp-cortex-m7-emulator emulator_main.cpp qemu_mps2_an500.ld)
+
+# quadgrasp-cortex-m7-pick.elf, for QEMU's mps2-an500: plans its frame, then rehearses the
+# pick on the CANopen master (canopen/) against the simulated drive over an in-memory bus,
+# printing the transcript over semihosting; CI compares it with the host's (50-cross.sh).
+# The master formats its error texts with snprintf: this image brings heap-free ones.
+add_cortex_m7_image(quadgrasp-cortex-m7-pick pick_main.cpp qemu_mps2_an500.ld)
+target_sources(quadgrasp-cortex-m7-pick PRIVATE firmware_pick.cpp bare_metal_format.cpp)
+target_link_libraries(quadgrasp-cortex-m7-pick PRIVATE quadgrasp_pick_rehearsal)

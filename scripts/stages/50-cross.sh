@@ -83,3 +83,27 @@ if ! diff -u "$expected" "$printed"; then
   exit 1
 fi
 echo "the emulated Cortex-M7 plans its frame bit for bit as x86-64 does ($(wc -l < "$printed") lines)"
+
+echo "--- cortex-m7: the firmware's pick on an emulated Cortex-M7 against the host's"
+# The pick image plans its frame, then rehearses the pick on the CANopen master against the
+# simulated drive over an in-memory bus with simulated time (ports/cortex-m7/pick_main.cpp);
+# quadgrasp-pick-rehearsal runs the same code on the host. Every frame on the bus, each step
+# and the outcome must be the same, line for line.
+pick_elf="$images"/quadgrasp-cortex-m7-pick.elf
+[ -f "$pick_elf" ] || { echo "error: $pick_elf was not built" >&2; exit 1; }
+cmake --build "$HOST_BUILD_DIR" -j"$jobs" --target quadgrasp-pick-rehearsal >/dev/null
+host_pick="$images/pick-host.txt"
+firmware_pick="$images/pick-firmware.txt"
+rm -f "$host_pick" "$firmware_pick"
+"$HOST_BUILD_DIR"/tests/pick/quadgrasp-pick-rehearsal > "$host_pick" ||
+  { echo "error: the host's pick rehearsal did not complete (exit status $?)" >&2; tail -5 "$host_pick" >&2; exit 1; }
+timeout 120 qemu-system-arm -M mps2-an500 -nographic -monitor none -serial none \
+  -semihosting-config enable=on,target=native,chardev=semihosting \
+  -chardev file,id=semihosting,path="$firmware_pick" \
+  -kernel "$pick_elf" ||
+  { echo "error: the firmware's pick failed (exit status $?)" >&2; tail -5 "$firmware_pick" >&2 || true; exit 1; }
+if ! diff -u "$host_pick" "$firmware_pick"; then
+  echo "error: the Cortex-M7 firmware's pick differs from the host's" >&2
+  exit 1
+fi
+echo "the emulated Cortex-M7 runs the pick as the host does: $(grep -c ' master ' "$firmware_pick") frames from the master, $(grep -c '^end: completed' "$firmware_pick") rehearsals completed ($(wc -l < "$firmware_pick") lines)"
