@@ -39,6 +39,26 @@ std::vector<std::string> drive_alone(BusBench& bench, std::uint64_t ms) {
   return sent;
 }
 
+gripper_sim::SimConfig with_part(float width_mm) {
+  gripper_sim::SimConfig drive;
+  drive.part_width_mm = width_mm;
+  return drive;
+}
+
+cli::PickExit exit_by(ExitPolicy policy, float release_width_mm = 0) {
+  cli::PickExit exit;
+  exit.policy = policy;
+  exit.release_width_mm = release_width_mm;
+  exit.speed_mm_s = 40.0f;
+  return exit;
+}
+
+// The program's pick of a 30 mm part on a drive the session brought up.
+cli::CanPickOutcome pick_30mm(BusBench& bench, const cli::PickExit& exit) {
+  REQUIRE(bench.bring_up());
+  return cli::pick_on_master(*bench.master, job_for(30.0f), exit, finish_on(bench));
+}
+
 bool has_emcy(const std::vector<std::string>& frames) {
   return std::any_of(frames.begin(), frames.end(), [](const std::string& f) { return f.rfind("08C#", 0) == 0; });
 }
@@ -49,9 +69,7 @@ constexpr std::uint64_t kAfterExitMs = 1000;
 }  // namespace
 
 TEST_CASE("pick --can after the session's bring-up: opens, closes and grips the part", "[pick]") {
-  gripper_sim::SimConfig drive;
-  drive.part_width_mm = 30.4f;
-  BusBench bench(drive);
+  BusBench bench(with_part(30.4f));
   REQUIRE(bench.bring_up());  // what CanGripperSession::open() does
   const std::size_t bring_up_frames = bench.seen_by_sim.size();
   const cli::PickReport report = cli::run_pick_sequence(*bench.master, job_for(30.0f), finish_on(bench));
@@ -66,9 +84,7 @@ TEST_CASE("pick --can after the session's bring-up: opens, closes and grips the 
 }
 
 TEST_CASE("without leave() the drive quick-stops once the program's heartbeat stops", "[pick]") {
-  gripper_sim::SimConfig drive;
-  drive.part_width_mm = 30.4f;
-  BusBench bench(drive);
+  BusBench bench(with_part(30.4f));
   REQUIRE(bench.bring_up());
   const cli::PickReport report = cli::run_pick_sequence(*bench.master, job_for(30.0f), finish_on(bench));
   REQUIRE(report.state.gripped);
@@ -79,14 +95,9 @@ TEST_CASE("without leave() the drive quick-stops once the program's heartbeat st
 }
 
 TEST_CASE("--on-exit hold: gripped, the drive stays enabled on the part, no quick stop after exit", "[pick]") {
-  gripper_sim::SimConfig drive;
-  drive.part_width_mm = 30.4f;
-  BusBench bench(drive);
-  REQUIRE(bench.bring_up());
-  cli::PickExit exit;
-  exit.policy = ExitPolicy::Hold;
-  const cli::CanPickOutcome outcome = cli::pick_on_master(*bench.master, job_for(30.0f), exit, finish_on(bench));
-  INFO(outcome.pick.failed_step << " / " << outcome.exit_error << " / " << bench.master->error());
+  BusBench bench(with_part(30.4f));
+  const cli::CanPickOutcome outcome = pick_30mm(bench, exit_by(ExitPolicy::Hold));
+  INFO(outcome.pick.failed_step << " / " << outcome.exit_error);
   REQUIRE(outcome.pick.state.gripped);
   CHECK(outcome.left);
   CHECK(cli::print_can_pick(outcome) == 0);
@@ -100,16 +111,9 @@ TEST_CASE("--on-exit hold: gripped, the drive stays enabled on the part, no quic
 }
 
 TEST_CASE("--on-exit release: the jaws open to the release width, the drive is disabled", "[pick]") {
-  gripper_sim::SimConfig drive;
-  drive.part_width_mm = 30.4f;
-  BusBench bench(drive);
-  REQUIRE(bench.bring_up());
-  cli::PickExit exit;
-  exit.policy = ExitPolicy::Release;
-  exit.release_width_mm = 45.0f;
-  exit.speed_mm_s = 40.0f;
-  const cli::CanPickOutcome outcome = cli::pick_on_master(*bench.master, job_for(30.0f), exit, finish_on(bench));
-  INFO(outcome.pick.failed_step << " / " << outcome.exit_error << " / " << bench.master->error());
+  BusBench bench(with_part(30.4f));
+  const cli::CanPickOutcome outcome = pick_30mm(bench, exit_by(ExitPolicy::Release, 45.0f));
+  INFO(outcome.pick.failed_step << " / " << outcome.exit_error);
   REQUIRE(outcome.pick.state.gripped);
   CHECK(outcome.left);
   CHECK(outcome.width_mm == Approx(45.0f).margin(0.01));
@@ -122,12 +126,7 @@ TEST_CASE("--on-exit release: the jaws open to the release width, the drive is d
 
 TEST_CASE("no part between the jaws: exit status 1, and the session is still left as chosen", "[pick]") {
   BusBench bench;  // nothing between the jaws
-  REQUIRE(bench.bring_up());
-  cli::PickExit exit;
-  exit.policy = ExitPolicy::Release;
-  exit.release_width_mm = 34.0f;
-  exit.speed_mm_s = 40.0f;
-  const cli::CanPickOutcome outcome = cli::pick_on_master(*bench.master, job_for(30.0f), exit, finish_on(bench));
+  const cli::CanPickOutcome outcome = pick_30mm(bench, exit_by(ExitPolicy::Release, 34.0f));
   CHECK(outcome.pick.state.grasp == hal::GraspOutcome::NoPart);
   CHECK(outcome.left);
   CHECK(cli::print_can_pick(outcome) == 1);
@@ -137,13 +136,9 @@ TEST_CASE("no part between the jaws: exit status 1, and the session is still lef
 }
 
 TEST_CASE("a drive that faults during the close: exit status 3, the report names the step", "[pick]") {
-  gripper_sim::SimConfig drive;
-  drive.part_width_mm = 30.4f;
-  BusBench bench(drive);
-  REQUIRE(bench.bring_up());
+  BusBench bench(with_part(30.4f));
   bench.sim.faults().emcy_during_move = 0x7300;  // 1 mm into the next move
-  cli::PickExit exit;
-  const cli::CanPickOutcome outcome = cli::pick_on_master(*bench.master, job_for(30.0f), exit, finish_on(bench));
+  const cli::CanPickOutcome outcome = pick_30mm(bench, exit_by(ExitPolicy::Hold));
   CHECK(outcome.pick.failed_step == "open faulted");
   CHECK(outcome.pick.state.fault == hal::GripperFault::DeviceFault);
   CHECK(cli::print_can_pick(outcome) == 3);

@@ -20,9 +20,13 @@ namespace {
 
 struct LinesTranscript final : gripper_sim::TranscriptSink {
   void line(const char* text) override { lines.emplace_back(text); }
-  std::size_t count_containing(const std::string& part) const {
-    return std::count_if(lines.begin(), lines.end(),
-                         [&](const std::string& l) { return l.find(part) != std::string::npos; });
+  // Lines containing `part`, from the first line containing `from` on ("" : all lines).
+  std::size_t count_containing(const std::string& part, const std::string& from = "") const {
+    const auto contains = [](const std::string& text) {
+      return [&text](const std::string& l) { return l.find(text) != std::string::npos; };
+    };
+    const auto start = std::find_if(lines.begin(), lines.end(), contains(from));
+    return std::count_if(start, lines.end(), contains(part));
   }
   std::vector<std::string> lines;
 };
@@ -34,6 +38,15 @@ gripper_sim::RehearsedPick pick_of(float part_mm, ExitPolicy policy) {
   pick.on_exit = policy;
   pick.release_width_mm = part_mm + 10.0f;
   return pick;
+}
+
+// A fresh rehearsal (bus, drive, master: kilobytes, so not on the stack) with a part of part_mm
+// (negative: none).
+gripper_sim::RehearsalOutcome rehearse(float part_mm, const gripper_sim::RehearsedPick& pick, LinesTranscript& out) {
+  gripper_sim::SimConfig drive;
+  drive.part_width_mm = part_mm;
+  auto rehearsal = std::make_unique<gripper_sim::PickRehearsal>(canopen::MasterConfig{}, drive);
+  return rehearsal->run(pick, out);
 }
 
 }  // namespace
@@ -57,57 +70,45 @@ TEST_CASE("in-memory bus: frames arrive in order at the other end; a full queue 
 }
 
 TEST_CASE("rehearsal, hold: gripped, then the drive stays enabled on the part with no EMCY", "[pick][rehearsal]") {
-  gripper_sim::SimConfig drive;
-  drive.part_width_mm = 25.0f;
-  auto rehearsal = std::make_unique<gripper_sim::PickRehearsal>(canopen::MasterConfig{}, drive);
   LinesTranscript transcript;
-  const gripper_sim::RehearsalOutcome outcome = rehearsal->run(pick_of(25.0f, ExitPolicy::Hold), transcript);
+  const gripper_sim::RehearsalOutcome outcome = rehearse(25.0f, pick_of(25.0f, ExitPolicy::Hold), transcript);
   CHECK(outcome.completed);
   CHECK(outcome.state.grasp == hal::GraspOutcome::Gripped);
   CHECK(outcome.drive_after_exit == DriveState::OperationEnabled);
   CHECK(outcome.jaws_after_exit_mm == Approx(25.0f).margin(0.01));
   CHECK(outcome.emcy_after_exit == 0);
   // The transcript is the bus: the hold's two writes, then no master frame after "exit".
-  CHECK(transcript.count_containing(" master 60C#2B07600000000000") == 1);
-  CHECK(transcript.count_containing(" master 60C#2316100100000000") == 1);
-  const auto exit_line = std::find_if(transcript.lines.begin(), transcript.lines.end(),
-                                      [](const std::string& l) { return l.find("step exit") != std::string::npos; });
-  REQUIRE(exit_line != transcript.lines.end());
-  CHECK(std::none_of(exit_line, transcript.lines.end(),
-                     [](const std::string& l) { return l.find(" master ") != std::string::npos; }));
+  CHECK(transcript.count_containing(" master 60C#2B07600000000000", "step leave hold") == 1);
+  CHECK(transcript.count_containing(" master 60C#2316100100000000", "step leave hold") == 1);
+  REQUIRE(transcript.count_containing("step exit: the master is gone") == 1);
+  CHECK(transcript.count_containing(" ms master ", "step exit") == 0);
+  CHECK(transcript.count_containing(" ms drive  70C#05", "step exit") >= 10);  // the drive lives on
   CHECK(transcript.lines.back() == "end: completed");
 }
 
 TEST_CASE("rehearsal, release: opened to the release width, drive disabled (Shutdown)", "[pick][rehearsal]") {
-  gripper_sim::SimConfig drive;
-  drive.part_width_mm = 25.0f;
-  auto rehearsal = std::make_unique<gripper_sim::PickRehearsal>(canopen::MasterConfig{}, drive);
   LinesTranscript transcript;
-  const gripper_sim::RehearsalOutcome outcome = rehearsal->run(pick_of(25.0f, ExitPolicy::Release), transcript);
+  const gripper_sim::RehearsalOutcome outcome = rehearse(25.0f, pick_of(25.0f, ExitPolicy::Release), transcript);
   CHECK(outcome.completed);
   CHECK(outcome.drive_after_exit == DriveState::ReadyToSwitchOn);
   CHECK(outcome.jaws_after_exit_mm == Approx(35.0f).margin(0.01));
   CHECK(outcome.emcy_after_exit == 0);
-  CHECK(transcript.count_containing(" master 60C#2B40600006000000") == 1);  // controlword Shutdown
+  CHECK(transcript.count_containing(" master 60C#2B40600006000000", "step leave") == 1);  // Shutdown
 }
 
 TEST_CASE("rehearsal with nothing between the jaws: no_part, still left as chosen", "[pick][rehearsal]") {
-  auto rehearsal = std::make_unique<gripper_sim::PickRehearsal>(canopen::MasterConfig{}, gripper_sim::SimConfig{});
   LinesTranscript transcript;
-  const gripper_sim::RehearsalOutcome outcome = rehearsal->run(pick_of(25.0f, ExitPolicy::Hold), transcript);
+  const gripper_sim::RehearsalOutcome outcome = rehearse(-1.0f, pick_of(25.0f, ExitPolicy::Hold), transcript);
   CHECK(outcome.completed);
   CHECK(outcome.state.grasp == hal::GraspOutcome::NoPart);
   CHECK(transcript.count_containing("outcome: grasp no_part at 0.00 mm, fault none") == 1);
 }
 
 TEST_CASE("rehearsal whose opening is refused: reported, not completed", "[pick][rehearsal]") {
-  gripper_sim::SimConfig drive;
-  drive.part_width_mm = 25.0f;
-  auto rehearsal = std::make_unique<gripper_sim::PickRehearsal>(canopen::MasterConfig{}, drive);
   LinesTranscript transcript;
   gripper_sim::RehearsedPick pick = pick_of(25.0f, ExitPolicy::Hold);
   pick.approach_width_mm = 90.0f;  // beyond the 70 mm stroke
-  const gripper_sim::RehearsalOutcome outcome = rehearsal->run(pick, transcript);
+  const gripper_sim::RehearsalOutcome outcome = rehearse(25.0f, pick, transcript);
   CHECK_FALSE(outcome.completed);
   CHECK(transcript.count_containing("open refused: invalid_argument") == 1);
   CHECK(transcript.lines.back() == "end: NOT completed");
