@@ -25,7 +25,8 @@ if(TARGET quadgrasp_socketcan AND TARGET quadgrasp)
     ${pick_app}/pick_sequence.cpp
     ${pick_app}/pick_on_master.cpp
   )
-  target_include_directories(pick_tests PRIVATE ${pick_app} ${CMAKE_CURRENT_SOURCE_DIR}/../socketcan)
+  target_include_directories(pick_tests PRIVATE ${pick_app} ${CMAKE_CURRENT_SOURCE_DIR}/../socketcan
+                             ${CMAKE_CURRENT_SOURCE_DIR}/../canopen)
   target_link_libraries(pick_tests PRIVATE quadgrasp_socketcan quadgrasp_gripper_sim quadgrasp_test_main)
   catch_discover_tests(pick_tests)
 endif()
