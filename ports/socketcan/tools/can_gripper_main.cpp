@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "quadgrasp/socketcan/can_gripper_session.hpp"
+#include "quadgrasp/version.hpp"
 
 namespace {
 
@@ -18,6 +19,7 @@ const char kUsage[] =
     "                             [--homing-method M] [--sdo-timeout-ms T] [--heartbeat-timeout-ms T]\n"
     "                             [--drive-consumer-timeout-ms T] [--on-exit hold|release]\n"
     "                             [--release-width MM] COMMAND\n"
+    "       quadgrasp-can-gripper --help | --version\n"
     "  status                                   bring up and print the jaw width\n"
     "  move WIDTH_MM [--speed MM_S]             open or close to a width\n"
     "  grasp WIDTH_MM [--speed MM_S] [--force F] [--eps-inner MM] [--eps-outer MM] [--timeout-ms T]\n"
@@ -49,6 +51,10 @@ int main(int argc, char** argv) {
     double value = 0;
     if (!std::strcmp(arg, "--help") || !std::strcmp(arg, "-h")) {
       std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (!std::strcmp(arg, "--version")) {
+      std::printf("quadgrasp-can-gripper %s\n", quadgrasp::kVersion);
       return 0;
     }
     if (arg[0] != '-') {
