@@ -119,6 +119,8 @@ TEST_CASE("Linux error frames decode to portable error bits", "[transport]") {
   f.data[1] = CAN_ERR_CRTL_RX_PASSIVE;
   CHECK(socketcan::decode_error_frame(f) == hal::can_error::ErrorPassive);
   f.data[1] = CAN_ERR_CRTL_RX_OVERFLOW;
+  CHECK(socketcan::decode_error_frame(f) == hal::can_error::ReceiveOverflow);
+  f.data[1] = CAN_ERR_CRTL_TX_OVERFLOW;
   CHECK(socketcan::decode_error_frame(f) == hal::can_error::Other);
   f.can_id = CAN_ERR_FLAG | CAN_ERR_ACK | CAN_ERR_PROT;
   CHECK(socketcan::decode_error_frame(f) == (hal::can_error::NoAck | hal::can_error::BusError));
@@ -165,4 +167,27 @@ TEST_CASE("a session that cannot open its interface says why in one line", "[tra
   config.node = 0;
   CHECK_FALSE(session.open("vcan0", config, 100));
   CHECK(std::string(session.error()) == "CAN node id 0 is outside 1..127");
+}
+
+namespace {
+
+// Whether the kernel's CAN_RAW filter list lets a standard data frame with `id` through.
+bool passes(const struct can_filter* filters, int count, canid_t id) {
+  for (int i = 0; i < count; ++i)
+    if ((id & filters[i].can_mask) == (filters[i].can_id & filters[i].can_mask)) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("the master's receive filters pass every service it uses, for its node only", "[socketcan]") {
+  struct can_filter filters[4];
+  const int count = socketcan::receive_filters(12, socketcan::CanRole::Master, filters);
+  CHECK(passes(filters, count, 0x58C));  // SDO answers
+  CHECK(passes(filters, count, 0x08C));  // EMCY
+  CHECK(passes(filters, count, 0x70C));  // heartbeat
+  CHECK(passes(filters, count, 0x18C));  // TPDO1: statusword + position while idle
+  CHECK_FALSE(passes(filters, count, 0x18D));
+  CHECK_FALSE(passes(filters, count, 0x58D));
+  CHECK_FALSE(passes(filters, count, 0x60C));  // our own requests are not echoed back
 }
