@@ -1,7 +1,8 @@
 #pragma once
-// A planned grasp in the robot's frame, through a calibration (calibration/): the centre, the
-// jaw axis angle and the opening in millimetres. The contacts are mapped and the angle and
-// width taken between them, so a tilted camera's perspective is honoured.
+// A planned grasp in the robot's frame, through a calibration (calibration/): the gripper's
+// centre (the contacts' midpoint moved with off-centre pads, finger_shift()), the jaw axis angle
+// and the opening in millimetres. The contacts are mapped and the angle and width taken between
+// them, so a tilted camera's perspective is honoured.
 #include "quadgrasp/calibration/plane_map.hpp"
 #include "quadgrasp/plan_result.hpp"
 

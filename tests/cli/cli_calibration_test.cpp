@@ -45,7 +45,12 @@ void check_robot_grasp(const Json& grasp, const Map& m) {
   const Json& robot = grasp["robot"];
   REQUIRE(robot.kind == Json::Kind::Object);
   double cx, cy, x1, y1, x2, y2;
-  m.apply(grasp["center"][0].number, grasp["center"][1].number, cx, cy);
+  // The robot goes to the gripper's centre: the contacts' midpoint moved with the pads, by
+  // finger_offset_px along e = (-a.y, a.x), a the unit axis p1 -> p2.
+  const double ax = grasp["p2"][0].number - grasp["p1"][0].number;
+  const double ay = grasp["p2"][1].number - grasp["p1"][1].number;
+  const double offset = grasp["finger_offset_px"].number / std::hypot(ax, ay);
+  m.apply(grasp["center"][0].number - offset * ay, grasp["center"][1].number + offset * ax, cx, cy);
   m.apply(grasp["p1"][0].number, grasp["p1"][1].number, x1, y1);
   m.apply(grasp["p2"][0].number, grasp["p2"][1].number, x2, y2);
   CHECK(robot["center_mm"][0].number == Approx(cx).margin(0.002));
@@ -83,6 +88,7 @@ TEST_CASE("calibrate fits an affine map; plan --calibration reports the robot-fr
   const CliRun plan = run_cli({"plan", kImage, "--json", "--calibration", dir.file("cell.cal")}, dir);
   REQUIRE(plan.status == 0);
   const Json j = parse_json(plan.out);
+  REQUIRE(j["grasp"]["finger_offset_px"].number != 0);  // the pads' shift must be mapped too
   check_robot_grasp(j["grasp"], kAffine);
   // A similarity scales every length alike: the width is 0.25 mm per pixel.
   CHECK(j["grasp"]["robot"]["width_mm"].number ==
