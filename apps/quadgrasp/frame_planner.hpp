@@ -2,10 +2,12 @@
 // One frame from a camera through the planner, timed; and the pictures of that plan. Owns the
 // planner's workspace (allocated once, ~20 MB, never on the stack) and the frame buffer.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "plan_settings.hpp"
+#include "robot_grasp.hpp"
 #include "quadgrasp/hal/camera.hpp"
 #include "quadgrasp/host/file_camera.hpp"
 #include "quadgrasp/host/overlay.hpp"
@@ -24,7 +26,9 @@ struct PlanRecord {
   hal::CaptureStatus capture_status = hal::CaptureStatus::Ok;
   int width = 0;
   int height = 0;
-  PlanResult result;
+  int downscale = 1;            // the frame was planned decimated N times (downscale.hpp)
+  PlanResult result;            // in the original frame's pixels
+  std::optional<RobotGrasp> robot;  // the grasp in the robot frame, with --calibration
   double time_us = 0.0;         // plan() alone, not the file read
 };
 
@@ -45,9 +49,14 @@ class FramePlanner {
   void write_encoded(const std::string& path, const PlanRecord& record) const;
 
  private:
+  ImageView decimate(const ImageView& captured, int n);
+
   std::unique_ptr<Workspace> workspace_;
   std::vector<std::uint8_t> frame_pixels_;
-  ImageView frame_;
+  std::vector<std::uint8_t> capture_pixels_;  // --downscale: the whole frame before decimation
+  ImageView frame_;                            // as planned
+  PlanResult planned_;                         // in the planned frame's pixels, for pictures
+  GripperModel planned_gripper_;
 };
 
 }  // namespace quadgrasp::cli

@@ -112,8 +112,6 @@ void check_for_can(const PickSettings& p, const std::vector<Setting>& applied) {
 
 }  // namespace
 
-bool is_pick_setting_key(const std::string& key) { return find_key(key) != nullptr; }
-
 bool PickSettingsBuilder::take(const std::string& option, Arguments& arguments) {
   if (option.rfind("--", 0) != 0 || !find_key(option.substr(2))) return false;
   command_line_.push_back(Setting{option.substr(2), arguments.value(option), option});
@@ -124,7 +122,7 @@ PickSettings PickSettingsBuilder::resolve(const std::string& config_path, bool c
   std::vector<Setting> applied;
   if (!config_path.empty())
     for (const Setting& s : read_config_file(config_path))
-      if (is_pick_setting_key(s.key)) applied.push_back(s);
+      if (find_key(s.key)) applied.push_back(s);
   applied.insert(applied.end(), command_line_.begin(), command_line_.end());
   PickSettings settings;
   for (const Setting& s : applied) find_key(s.key)->apply(s, settings);

@@ -10,6 +10,7 @@
 
 #include "arguments.hpp"
 #include "config_file.hpp"
+#include "pick_setting_keys.hpp"
 #include "quadgrasp/canopen/gripper_master.hpp"
 #include "quadgrasp/canopen/master_config.hpp"
 
@@ -38,7 +39,5 @@ class PickSettingsBuilder {
   std::vector<Setting> command_line_;
 };
 
-// The keys `pick` reads from a config file; `plan` and `batch` skip them there.
-bool is_pick_setting_key(const std::string& key);
 
 }  // namespace quadgrasp::cli

@@ -8,8 +8,10 @@
 #include "frame_planner.hpp"
 #include "help_text.hpp"
 #include "json_output.hpp"
+#include "output_names.hpp"
 #include "plan_outcome.hpp"
 #include "quadgrasp/host/file_camera.hpp"
+#include "stderr_line.hpp"
 #include "summary_text.hpp"
 
 namespace quadgrasp::cli {
@@ -25,6 +27,9 @@ struct PlanCommand {
   std::string encoded;
 };
 
+const char* const kOverlayFormat = "the overlay is a PPM picture; name it .ppm (pnmtopng converts it)";
+const char* const kEncodedFormat = "the boundary image is a PGM picture; name it .pgm";
+
 bool parse(const std::vector<std::string>& words, PlanCommand& command) {
   Arguments arguments(words);
   while (!arguments.done()) {
@@ -36,9 +41,9 @@ bool parse(const std::vector<std::string>& words, PlanCommand& command) {
     if (command.settings.take(word, arguments)) continue;
     if (command.camera.take(word, arguments)) continue;
     if (word == "--json") command.json = true;
-    else if (word == "--overlay") command.overlay = arguments.value(word);
+    else if (word == "--overlay") command.overlay = picture_name(word, arguments.value(word), kOverlayFormat);
     else if (word == "--overlay-windows") command.overlay_windows = true;
-    else if (word == "--encoded") command.encoded = arguments.value(word);
+    else if (word == "--encoded") command.encoded = picture_name(word, arguments.value(word), kEncodedFormat);
     else if (arguments.is_option(word)) throw CliError("plan: unknown option '" + word + "'");
     else if (command.image.empty()) command.image = word;
     else throw CliError("plan: one image at a time (use 'quadgrasp batch' for '" + word + "')");
@@ -49,6 +54,8 @@ bool parse(const std::vector<std::string>& words, PlanCommand& command) {
     throw CliError("plan: no image given (quadgrasp plan IMAGE.pgm, or --camera /dev/videoN)");
   if (command.overlay_windows && command.overlay.empty())
     throw CliError("plan: --overlay-windows needs --overlay OUT.ppm");
+  check_outputs({{"--overlay", command.overlay}, {"--encoded", command.encoded}},
+                command.json ? "--json" : "");
   return true;
 }
 
@@ -79,16 +86,16 @@ int run_plan(const std::vector<std::string>& words) {
       planner.write_overlay(command.overlay, record, settings.config.gripper, overlay);
     if (!command.encoded.empty()) planner.write_encoded(command.encoded, record);
   }
+  // A picture on stdout ("-") has it to itself: no summary after its bytes.
+  const bool stdout_free = !any_to_stdout({{"", command.overlay}, {"", command.encoded}});
   if (command.json) {
     std::printf("%s\n", plan_json(record, settings.mm_per_px).c_str());
-  } else if (record.read) {
+  } else if (record.read && stdout_free) {
     std::fputs(plan_summary(record, settings.mm_per_px).c_str(), stdout);
   }
-  if (!record.read) std::fprintf(stderr, "quadgrasp: error: %s\n", record.read_error.c_str());
+  if (!record.read) print_error(record.read_error);
   else if (outcome.exit_status == kExitBadInput)
-    std::fprintf(stderr, "quadgrasp: error: %s: %s\n", record.path.c_str(),
-                 status_message(record.result.status));
-  std::fflush(stdout);
+    print_error(record.path + ": " + status_message(record.result.status));
   return outcome.exit_status;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "plan_outcome.hpp"
+#include "quadgrasp/plan_result_fields.hpp"
 
 namespace quadgrasp::cli {
 namespace {
@@ -24,7 +25,9 @@ std::string grasp_lines(const Grasp& g, double mm_per_px) {
                            g.p1.x, g.p1.y, g.p2.x, g.p2.y, g.center.x, g.center.y);
   out += format("        width %.2f px", g.width_px);
   if (mm_per_px > 0.0) out += format(" (%.2f mm)", g.width_px * mm_per_px);
-  out += format("  angle %.1f deg  level %d\n", g.angle_deg, g.level);
+  out += format("  angle %.1f deg  level %d", g.angle_deg, g.level);
+  if (g.finger_offset_px != 0.0f) out += format("  pads off-centre %.2f px", g.finger_offset_px);
+  out += "\n";
   out += format("        cost %.3f = curvature %.3f, parallelism %.3f, centre distance %.3f\n",
                 g.cost, g.curvature, g.parallelism, g.center_distance);
   return out;
@@ -39,6 +42,10 @@ std::string plan_summary(const PlanRecord& record, double mm_per_px) {
   std::string out = format("image   %s  %dx%d\n", record.path.c_str(), record.width, record.height);
   if (r.status == Status::Ok) {
     out += grasp_lines(r.grasp, mm_per_px);
+    if (record.robot)
+      out += format("robot   centre (%.3f, %.3f) mm  axis %.2f deg  width %.3f mm\n",
+                    record.robot->center_x_mm, record.robot->center_y_mm,
+                    record.robot->angle_deg, record.robot->width_mm);
     if (r.alternative_count > 0)
       out += format("        %d alternative%s (see --json)\n", r.alternative_count,
                     r.alternative_count == 1 ? "" : "s");
@@ -50,12 +57,12 @@ std::string plan_summary(const PlanRecord& record, double mm_per_px) {
                   r.part.area_px, r.part.centroid.x, r.part.centroid.y, r.part.threshold,
                   r.part.part_darker ? "darker" : "brighter", r.part.parts_in_view);
   }
-  const Rejections& x = r.rejected;
-  out += format("search  %d level%s, %u candidates; rejected: %u no opposite, %u too wide, "
-                "%u leave the part, %u outside the cone, %u over the bound, %u collide%s\n",
-                r.level, r.level == 1 ? "" : "s", r.candidates, x.no_opposite, x.too_wide,
-                x.leaves_part, x.outside_cone, x.over_bound, x.collision,
-                r.truncated ? " (capacity reached: some candidates not examined)" : "");
+  out += format("search  %d level%s, %u candidates; rejected:", r.level,
+                r.level == 1 ? "" : "s", r.candidates);
+  for (const RejectionField& field : kRejectionFields)
+    out += format("%s %u %s", &field == kRejectionFields ? "" : ",", r.rejected.*field.count,
+                  field.phrase);
+  out += r.truncated ? " (capacity reached: some candidates not examined)\n" : "\n";
   out += format("time    %.0f us\n", record.time_us);
   return out;
 }

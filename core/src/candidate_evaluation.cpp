@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "candidate_store.hpp"
 #include "quadgrasp/deterministic_math.hpp"
 #include "quadgrasp/finger_collision.hpp"
 #include "quadgrasp/grasp_cost.hpp"
 #include "quadgrasp/opposite_contact_search.hpp"
+#include "quadgrasp/orientation_spread.hpp"
 
 namespace quadgrasp {
 namespace {
@@ -15,18 +17,7 @@ namespace {
 // sampled twice and are skipped.
 constexpr float kDistinctAngleDeg = 15.0f;
 
-// Cost first, in steps of 0.01; within a step the narrower grasp first (a shorter lever and
-// less jaw travel: the paper's cost is silent on width, so a square's two axes would tie).
-bool cheaper(const Candidate& a, const Candidate& b) {
-  const float step_a = std::floor(a.cost * 100.0f), step_b = std::floor(b.cost * 100.0f);
-  if (step_a != step_b) return step_a < step_b;
-  if (a.contacts.width != b.contacts.width) return a.contacts.width < b.contacts.width;
-  if (a.cost != b.cost) return a.cost < b.cost;
-  if (a.contacts.p1.y != b.contacts.p1.y) return a.contacts.p1.y < b.contacts.p1.y;
-  return a.contacts.p1.x < b.contacts.p1.x;
-}
-
-Grasp to_grasp(const Candidate& c, int level) {
+Grasp to_grasp(const Candidate& c, int level, float finger_offset_px) {
   Grasp g;
   g.p1 = c.contacts.p1;
   g.p2 = c.contacts.p2;
@@ -38,6 +29,7 @@ Grasp to_grasp(const Candidate& c, int level) {
   g.parallelism = c.parallelism;
   g.center_distance = c.center_distance;
   g.level = level;
+  g.finger_offset_px = finger_offset_px;
   return g;
 }
 
@@ -49,15 +41,17 @@ CandidateEvaluation::CandidateEvaluation(const PlannerConfig& config, Workspace&
       workspace_(workspace),
       result_(result),
       cone_rad_(friction_cone_rad(config)),
-      cone_limit_rad_(cone_rad_ - config.cone_margin_deg * static_cast<float>(kPi / 180.0)) {}
+      cone_limit_rad_(cone_rad_ - config.cone_margin_deg * static_cast<float>(kPi / 180.0)),
+      opening_limit_px_(grasp_opening_limit_px(config.gripper)),
+      curvature_radius_px_(curvature_radius_px(config.gripper.finger_width_px)) {}
 
-void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, float spread_rad,
-                                   LevelStats& stats) {
+void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, LevelStats& stats) {
   ++stats.candidates;
   ++result_.candidates;
   Rejections& rejected = result_.rejected;
   ContactPair contacts;
-  switch (find_opposite_contact(workspace_.boundary_image(), first_contact, config_.gripper.max_opening_px, contacts)) {
+  switch (find_opposite_contact(workspace_.boundary_image(), first_contact, opening_limit_px_,
+                                contacts)) {
     case ContactSearch::Found: break;
     case ContactSearch::NoNormal: ++rejected.no_normal; return;
     case ContactSearch::NoOpposite: ++rejected.no_opposite; return;
@@ -70,7 +64,7 @@ void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, float spr
     ++rejected.outside_cone;
     return;
   }
-  Candidate c{contacts, 0, spread_rad / cone_rad_, worst / cone_rad_,
+  Candidate c{contacts, 0, contact_curvature(contacts) / cone_rad_, worst / cone_rad_,
               center_distance_feature(contacts.p1, contacts.axis, result_.part)};
   c.cost = weighted_cost({c.curvature, c.parallelism, c.center_distance}, config_.weights);
   if (c.cost > config_.acceptance_bound) {
@@ -78,11 +72,22 @@ void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, float spr
     return;
   }
   ++stats.acceptable;
-  if (workspace_.candidate_count >= kMaxCandidatesPerLevel) {
+  if (!store_candidate(workspace_.candidates, workspace_.candidate_count,
+                       kMaxCandidatesPerLevel, c)) {
+    dropped_candidates_ = true;
     result_.truncated = true;
-    return;
   }
-  workspace_.candidates[workspace_.candidate_count++] = c;
+}
+
+// The paper's curvature carries both contacts: the grasp is as steady as its less steady
+// contact, so the larger of the two local spreads counts.
+float CandidateEvaluation::contact_curvature(const ContactPair& c) const {
+  const ImageView boundary_image = workspace_.boundary_image();
+  const auto spread_at = [&](Point2f p) {
+    return local_orientation_spread(boundary_image, static_cast<int>(std::lround(p.x)),
+                                    static_cast<int>(std::lround(p.y)), curvature_radius_px_);
+  };
+  return std::max(spread_at(c.p1), spread_at(c.p2));
 }
 
 float CandidateEvaluation::worst_cone_angle(const ContactPair& c) const {
@@ -99,7 +104,7 @@ bool CandidateEvaluation::tilt_axis(ContactPair& contacts) const {
   if (angle_between(bisector, contacts.normal1) > cone_limit_rad_) return false;
   ContactPair tilted = contacts;
   if (march_to_opposite(workspace_.boundary_image(), contacts.p1, bisector,
-                        config_.gripper.max_opening_px, tilted) != ContactSearch::Found)
+                        opening_limit_px_, tilted) != ContactSearch::Found)
     return false;
   contacts = tilted;
   return true;
@@ -125,12 +130,17 @@ bool CandidateEvaluation::select(int level, float best_cost) {
   std::sort(first, last, cheaper);
   workspace_.candidate_count = 0;
   const ImageView mask = workspace_.part_mask();
-  int chosen = 0;
+  int chosen = 0, slid_collisions = 0;
   for (Candidate* c = first; c != last && chosen <= config_.alternatives; ++c) {
-    if (chosen == 0 && c->cost >= best_cost) break;  // an earlier level did better
+    // An earlier level did better. Not a break: the order is by 0.01 steps, then width, so a
+    // cheaper candidate may still follow.
+    if (chosen == 0 && c->cost >= best_cost) continue;
     if (!distinct_from_chosen(c->contacts, chosen)) continue;
-    if (fingers_collide(mask, c->contacts, config_)) {
+    float offset = 0.0f;
+    const bool slide = slid_collisions < kSlidCandidatesPerLevel;
+    if (!free_finger_offset(mask, c->contacts, config_, slide, offset)) {
       ++result_.rejected.collision;
+      slid_collisions += slide;
       continue;
     }
     // The march steps half a pixel, so a hair-thin gap could hide between two steps.
@@ -140,10 +150,10 @@ bool CandidateEvaluation::select(int level, float best_cost) {
       continue;
     }
     if (chosen == 0) {
-      result_.grasp = to_grasp(*c, level);
+      result_.grasp = to_grasp(*c, level, offset);
       result_.alternative_count = 0;
     } else {
-      result_.alternatives[result_.alternative_count++] = to_grasp(*c, level);
+      result_.alternatives[result_.alternative_count++] = to_grasp(*c, level, offset);
     }
     ++chosen;
   }

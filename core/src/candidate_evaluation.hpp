@@ -12,17 +12,22 @@ class CandidateEvaluation {
  public:
   CandidateEvaluation(const PlannerConfig& config, Workspace& workspace, PlanResult& result);
 
-  // Opposite contact, width, friction cone and cost; an acceptable candidate is stored in the
-  // workspace for selection, the others are counted by reason. `spread_rad` is the axial
-  // deviation of the window the contact was sampled in.
-  void evaluate(const BoundaryPixel& first_contact, float spread_rad, LevelStats& stats);
+  // Opposite contact, width, friction cone and cost (curvature in a window centred on each
+  // contact); an acceptable candidate is stored in the workspace for selection, the others
+  // are counted by reason.
+  void evaluate(const BoundaryPixel& first_contact, LevelStats& stats);
 
   // Collision-checks the stored candidates cheapest first; the first free one becomes
   // result.grasp (if it beats `best_cost`), the next distinct free ones the alternatives.
   // Returns true when a grasp was chosen. Clears the stored candidates.
   bool select(int level, float best_cost);
 
+  // True once a full store had to drop a candidate: a plan without a grasp then did not
+  // examine all the work it found, and must not say NoGrasp.
+  bool dropped_candidates() const { return dropped_candidates_; }
+
  private:
+  float contact_curvature(const ContactPair& contacts) const;
   float worst_cone_angle(const ContactPair& contacts) const;
   bool tilt_axis(ContactPair& contacts) const;
   bool distinct_from_chosen(const ContactPair& contacts, int chosen) const;
@@ -32,6 +37,9 @@ class CandidateEvaluation {
   PlanResult& result_;
   float cone_rad_;
   float cone_limit_rad_;
+  float opening_limit_px_;
+  int curvature_radius_px_;
+  bool dropped_candidates_ = false;
 };
 
 }  // namespace quadgrasp

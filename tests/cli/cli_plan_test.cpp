@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <regex>
+#include <iterator>
 #include <set>
 
 #include "cli_run.hpp"
+#include "quadgrasp/plan_result_fields.hpp"
 #include "quadgrasp/host/pgm_reader.hpp"
 
 using namespace quadgrasp::test;
@@ -179,7 +181,7 @@ TEST_CASE("options in millimetres convert with --mm-per-px", "[cli][plan]") {
 
 TEST_CASE("the command line overrides the config file", "[cli][plan]") {
   ScratchDir dir;
-  write_bytes(dir.file("tiny.conf"), "# a gripper too small for anything\nmax-opening = 2\n");
+  write_bytes(dir.file("tiny.conf"), "# a gripper too small for anything\nmax-opening = 6\n");
   const std::string image = data("images/mpeg7/bottle-01.pgm");
   const CliRun tiny = run_cli({"plan", image, "--json", "--config", dir.file("tiny.conf")}, dir);
   CHECK(tiny.status == 1);
@@ -256,4 +258,58 @@ TEST_CASE("no grasp and a clipped part are exit 1 with the status that says why"
   CHECK(panel.status == 1);
   CHECK(parse_json(panel.out)["status"].text == "clipped");
   CHECK(parse_json(panel.out)["grasp"].is_null());
+}
+
+TEST_CASE("every rejection count is in the JSON and the summary, no_normal included",
+          "[cli][plan]") {
+  ScratchDir dir;
+  const std::string image = data("images/opencv/pic1-c01.pgm");
+  const Json j = parse_json(run_cli({"plan", image, "--json"}, dir).out);
+  const std::string text = run_cli({"plan", image}, dir).out;
+  CHECK(j["rejected"].has("no_normal"));
+  CHECK(j["rejected"].fields.size() == std::size(quadgrasp::kRejectionFields));
+  for (const quadgrasp::RejectionField& field : quadgrasp::kRejectionFields) {
+    INFO(field.key);
+    REQUIRE(j["rejected"].has(field.key));
+    const std::string counted =
+        std::to_string(std::lround(j["rejected"][field.key].number)) + " " + field.phrase;
+    CHECK(text.find(counted) != std::string::npos);
+  }
+}
+
+TEST_CASE("a frame without a part prints no NaN", "[cli][plan]") {
+  ScratchDir dir;
+  const std::string image = dir.file("black.pgm");
+  write_bytes(image, "P5\n32 24\n255\n" + std::string(32 * 24, '\0'));
+  const CliRun json = run_cli({"plan", image, "--json"}, dir);
+  const CliRun text = run_cli({"plan", image}, dir);
+  CHECK(json.status == 1);
+  CHECK(parse_json(json.out)["status"].text == "no_part");
+  for (const std::string& out : {json.out, text.out}) {
+    INFO(out);
+    CHECK(out.find("nan") == std::string::npos);
+    CHECK(out.find("[null") == std::string::npos);
+  }
+}
+
+TEST_CASE("the smallest part is set by --min-area: a larger minimum ignores the smaller parts",
+          "[cli][plan]") {
+  ScratchDir dir;
+  // Two squares, 30 x 30 and 12 x 12, on black.
+  const int w = 120, h = 80;
+  std::string pixels(std::size_t(w) * h, '\0');
+  for (int y = 25; y < 55; ++y)
+    for (int x = 15; x < 45; ++x) pixels[std::size_t(y) * w + x] = '\xff';
+  for (int y = 34; y < 46; ++y)
+    for (int x = 85; x < 97; ++x) pixels[std::size_t(y) * w + x] = '\xff';
+  const std::string image = dir.file("two.pgm");
+  write_bytes(image, "P5\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n" + pixels);
+  const Json both = parse_json(run_cli({"plan", image, "--json"}, dir).out);
+  CHECK(both["part"]["parts_in_view"].number == 2);
+  const Json large = parse_json(run_cli({"plan", image, "--json", "--min-area", "200"}, dir).out);
+  CHECK(large["part"]["parts_in_view"].number == 1);
+  CHECK(large["part"]["area_px"].number == 900);
+  const CliRun bad = run_cli({"plan", image, "--min-area", "0"}, dir);
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("--min-area") != std::string::npos);
 }
