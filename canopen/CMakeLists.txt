@@ -42,3 +42,13 @@ target_compile_options(quadgrasp_gripper_sim PRIVATE -fno-exceptions ${no_rtti} 
 
 quadgrasp_install_library(quadgrasp_canopen canopen HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 quadgrasp_install_library(quadgrasp_gripper_sim gripper_sim HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
+
+# The pick rehearsed without hardware: the master and the simulated drive on an in-memory bus
+# with simulated time, writing a transcript. The Cortex-M7 firmware and a host program run it;
+# CI compares what they print (ports/cortex-m7, tests/pick, scripts/stages/50-cross.sh).
+add_library(quadgrasp_pick_rehearsal STATIC
+  sim/src/in_memory_bus.cpp
+  sim/src/pick_rehearsal.cpp
+)
+target_link_libraries(quadgrasp_pick_rehearsal PUBLIC quadgrasp_gripper_sim)
+target_compile_options(quadgrasp_pick_rehearsal PRIVATE -fno-exceptions ${no_rtti} -Werror)

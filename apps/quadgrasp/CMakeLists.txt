@@ -31,8 +31,20 @@ add_executable(quadgrasp
   batch_command.cpp
   pick_command.cpp
   pick_sequence.cpp
+  pick_settings.cpp
+  pick_on_master.cpp
   pick_over_can.cpp
 )
 target_link_libraries(quadgrasp PRIVATE quadgrasp_plan_settings quadgrasp_calibration quadgrasp_host quadgrasp_v4l2 quadgrasp_socketcan quadgrasp_hal quadgrasp_core)
 target_compile_options(quadgrasp PRIVATE -Werror)
 quadgrasp_install_programs(quadgrasp)
+
+# A fully static copy for the minimal initramfs of the QEMU vcan stage, which runs
+# `quadgrasp pick --can` on a real kernel CAN stack (scripts/stages/40-vcan-qemu.sh).
+if(QUADGRASP_STATIC_CAN_TOOLS)
+  get_target_property(quadgrasp_sources quadgrasp SOURCES)
+  get_target_property(quadgrasp_libraries quadgrasp LINK_LIBRARIES)
+  add_executable(quadgrasp-static ${quadgrasp_sources})
+  target_link_libraries(quadgrasp-static PRIVATE ${quadgrasp_libraries})
+  target_link_options(quadgrasp-static PRIVATE -static)
+endif()
