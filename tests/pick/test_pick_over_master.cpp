@@ -94,7 +94,7 @@ TEST_CASE("without leave() the drive quick-stops once the program's heartbeat st
   CHECK(bench.sim.drive_state() == DriveState::QuickStopActive);
 }
 
-TEST_CASE("--on-exit hold: gripped, the drive stays enabled on the part, no quick stop after exit", "[pick]") {
+TEST_CASE("pick ending with --on-exit hold: gripped, the drive stays enabled on the part, no quick stop after exit", "[pick]") {
   BusBench bench(with_part(30.4f));
   const cli::CanPickOutcome outcome = pick_30mm(bench, exit_by(ExitPolicy::Hold));
   INFO(outcome.pick.failed_step << " / " << outcome.exit_error);
@@ -110,7 +110,7 @@ TEST_CASE("--on-exit hold: gripped, the drive stays enabled on the part, no quic
   CHECK(bench.sim.width_mm() == Approx(30.4f).margin(0.01));
 }
 
-TEST_CASE("--on-exit release: the jaws open to the release width, the drive is disabled", "[pick]") {
+TEST_CASE("pick ending with --on-exit release: the jaws open to the release width, the drive is disabled", "[pick]") {
   BusBench bench(with_part(30.4f));
   const cli::CanPickOutcome outcome = pick_30mm(bench, exit_by(ExitPolicy::Release, 45.0f));
   INFO(outcome.pick.failed_step << " / " << outcome.exit_error);
