@@ -5,6 +5,7 @@ set(QUADGRASP_CORE_SOURCES
   src/planner_config.cpp
   src/deterministic_math.cpp
   src/segmentation.cpp
+  src/part_selection.cpp
   src/surface_normal.cpp
   src/boundary_image.cpp
   src/quadtree.cpp

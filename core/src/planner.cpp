@@ -32,10 +32,8 @@ bool evaluate_level(Workspace& ws, std::uint32_t begin, std::uint32_t end,
   return true;
 }
 
-}  // namespace
-
-Status plan(const ImageView& image, const PlannerConfig& config, Workspace& ws,
-            PlanResult& result, PlanObserver* observer) {
+Status plan_one_part(const ImageView& image, const PlannerConfig& config, Workspace& ws,
+                     PlanResult& result, PlanObserver* observer) {
   if (prepare_part(image, config, ws, result, observer) != Status::Ok) return result.status;
   CandidateEvaluation evaluation(config, ws, result);
   ws.candidate_count = 0;
@@ -66,6 +64,26 @@ Status plan(const ImageView& image, const PlannerConfig& config, Workspace& ws,
                   : pool_full                      ? Status::PoolFull
                   : evaluation.dropped_candidates() ? Status::CandidatesDropped
                                                    : Status::NoGrasp;
+  return result.status;
+}
+
+}  // namespace
+
+// A part without a grasp hands over to the next in order; when none of them has one, the plan
+// of the first choice is the answer, so a NoGrasp always describes the part the user chose.
+Status plan(const ImageView& image, const PlannerConfig& config, Workspace& ws,
+            PlanResult& result, PlanObserver* observer) {
+  PlannerConfig next = config;
+  PartSelection& selection = next.segmentation.part;
+  plan_one_part(image, next, ws, result, observer);
+  while (result.status == Status::NoGrasp &&
+         selection.rank - config.segmentation.part.rank < config.part_fallbacks &&
+         selection.rank + 1 < result.part.parts_in_order) {
+    ++selection.rank;
+    plan_one_part(image, next, ws, result, observer);
+  }
+  if (result.status == Status::NoGrasp && selection.rank != config.segmentation.part.rank)
+    plan_one_part(image, config, ws, result, observer);
   return result.status;
 }
 

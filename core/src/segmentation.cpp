@@ -4,6 +4,8 @@
 
 #include <cstring>
 
+#include "part_selection.hpp"
+
 namespace quadgrasp {
 namespace {
 
@@ -257,9 +259,8 @@ void clear_mask(const ImageView& image, const MutableImageView& mask) {
     std::memset(mask.row(y), kMaskBackground, static_cast<std::size_t>(image.width));
 }
 
-constexpr std::uint32_t kTouchesBorder = 0x80000000u;
-
-void measure_components(const ImageView& image, RunTable& filled, std::uint32_t* area) {
+void measure_components(const ImageView& image, const RegionOfInterest& region,
+                        RunTable& filled, std::uint32_t* area) {
   for (std::uint32_t r = 0; r < filled.count; ++r) area[r] = 0;
   for (int y = 0; y < image.height; ++y) {
     for (std::uint32_t r = filled.row_begin[y]; r < filled.row_begin[y + 1]; ++r) {
@@ -268,37 +269,9 @@ void measure_components(const ImageView& image, RunTable& filled, std::uint32_t*
       area[root] += run.x1 - run.x0;
       if (y == 0 || y == image.height - 1 || run.x0 == 0 || run.x1 == image.width)
         area[root] |= kTouchesBorder;
+      if (run_in_region(region, y, run)) area[root] |= kInRegion;
     }
   }
-}
-
-struct Choice {
-  std::uint32_t root = 0;
-  bool found = false;
-  bool clipped = false;
-};
-
-// The largest part that lies wholly in view; only when every part touches the border, the
-// largest of those (reported as clipped).
-Choice choose_part(const RunTable& filled, const std::uint32_t* area, std::uint32_t min_area,
-                   int& parts_in_view) {
-  Choice inside, clipped;
-  std::uint32_t best_inside = 0, best_clipped = 0;
-  parts_in_view = 0;
-  for (std::uint32_t r = 0; r < filled.count; ++r) {
-    if (filled.runs[r].link != r) continue;
-    const std::uint32_t size = area[r] & ~kTouchesBorder;
-    if (size < min_area) continue;
-    ++parts_in_view;
-    if (!(area[r] & kTouchesBorder) && size > best_inside) {
-      best_inside = size;
-      inside = {r, true, false};
-    } else if ((area[r] & kTouchesBorder) && size > best_clipped) {
-      best_clipped = size;
-      clipped = {r, true, true};
-    }
-  }
-  return inside.found ? inside : clipped;
 }
 
 void rasterise(const ImageView& image, RunTable& filled, const std::uint32_t* area,
@@ -312,7 +285,7 @@ void rasterise(const ImageView& image, RunTable& filled, const std::uint32_t* ar
     for (std::uint32_t r = filled.row_begin[y]; r < filled.row_begin[y + 1]; ++r) {
       const Run& run = filled.runs[r];
       const std::uint32_t root = find_root(filled.runs, r);
-      if ((area[root] & ~kTouchesBorder) < min_area) continue;
+      if ((area[root] & kAreaBits) < min_area) continue;
       const bool is_chosen = root == chosen;
       std::memset(out + run.x0, is_chosen ? kMaskPart : kMaskObstacle, run.x1 - run.x0);
       if (!is_chosen) continue;
@@ -373,9 +346,13 @@ Status segment(const ImageView& image, const SegmentationConfig& config,
     clear_mask(image, part_mask);
     return without_part(Status::RunsFull, part);
   }
-  measure_components(image, buffers.filled, buffers.component_area);
-  const Choice choice = choose_part(buffers.filled, buffers.component_area,
-                                    config.min_part_area_px, part.parts_in_view);
+  measure_components(image, config.part.region, buffers.filled, buffers.component_area);
+  const PartChoiceMade choice =
+      choose_part(buffers.filled, image.height, buffers.component_area, config.min_part_area_px,
+                  config.part, buffers.background.runs);
+  part.parts_in_view = choice.parts_in_view;
+  part.parts_in_order = choice.parts_in_order;
+  part.rank = choice.found && !choice.clipped ? config.part.rank : 0;
   rasterise(image, buffers.filled, buffers.component_area, config.min_part_area_px,
             choice.found ? choice.root : 0xffffffffu, part_mask, part);
   if (!choice.found) return without_part(Status::NoPart, part);

@@ -68,6 +68,9 @@ constexpr std::size_t kMaxNodes = QUADGRASP_MAX_NODES;
 constexpr std::size_t kMaxCandidatesPerLevel = QUADGRASP_MAX_CANDIDATES;
 // Grasps returned besides the best one.
 constexpr int kMaxAlternatives = QUADGRASP_MAX_ALTERNATIVES;
+// Further parts planned, at most, when the chosen one has no grasp: each is a whole plan, so
+// this bounds a frame's time at (1 + this) plans.
+constexpr int kMaxPartFallbacks = 3;
 // Deepest quadtree level a plan may reach (level 1 is the part's bounding box).
 constexpr int kMaxLevels = 12;
 

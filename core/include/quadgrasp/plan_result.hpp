@@ -56,6 +56,9 @@ struct PartSummary {
   bool part_darker = false;      // polarity used
   bool binary_input = false;     // the frame held only 0 and one other value
   int parts_in_view = 0;         // components at least min_part_area_px large
+  int parts_in_order = 0;        // of those, the ones wholly in view and in the region
+  int rank = 0;                  // the planned part's place in that order: 0 the first choice,
+                                 // more when the parts before it had no grasp
   std::uint32_t area_px = 0;     // the chosen part's area, holes filled
   std::uint32_t boundary_px = 0; // its boundary pixels
   Point2f centroid;

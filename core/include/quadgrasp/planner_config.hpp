@@ -19,12 +19,34 @@ enum class ThresholdMode : std::uint8_t {
   Fixed,  // SegmentationConfig::fixed_threshold
 };
 
+// Which component is the part, when several are in view (docs/algorithm.md, "Which part").
+enum class PartChoice : std::uint8_t {
+  Largest,  // the largest part wholly in view (clipped parts only when no other exists)
+  Nearest,  // the part whose nearest pixel is closest to PartSelection::point_x/_y
+};
+
+// Components that may be chosen: those with a pixel inside the rectangle. Width 0: the frame.
+// Parts outside it are still obstacles for the fingers: they are there.
+struct RegionOfInterest {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+struct PartSelection {
+  PartChoice choice = PartChoice::Largest;
+  int point_x = 0, point_y = 0;  // for PartChoice::Nearest, in pixels of the frame
+  RegionOfInterest region;
+  // Position in the order of parts: 0 is the first choice. The planner raises it itself when a
+  // part has no grasp (PlannerConfig::part_fallbacks); a caller rarely sets it.
+  int rank = 0;
+};
+
 struct SegmentationConfig {
   ThresholdMode threshold_mode = ThresholdMode::Otsu;
   std::uint8_t fixed_threshold = 128;  // part pixels are those > threshold (after polarity)
   Polarity polarity = Polarity::Auto;
   // Components smaller than this are specks: neither the part nor an obstacle.
   std::uint32_t min_part_area_px = 10;
+  PartSelection part;
 };
 
 // A parallel-jaw gripper seen from above, in pixels of the frame.
@@ -68,6 +90,9 @@ struct PlannerConfig {
   // development images no plan that found a grasp examined more than 907.
   std::uint32_t max_first_contacts = 2048;
   int alternatives = kMaxAlternatives;// how many runner-up grasps to return, <= kMaxAlternatives
+  // When the chosen part has no grasp (Status::NoGrasp), the next parts in order are planned,
+  // up to this many; the result's part.rank says which one was. 0: the chosen part only.
+  int part_fallbacks = kMaxPartFallbacks;
 };
 
 // Status::Ok, or Status::InvalidConfig when a value is out of range (negative sizes, weights,
