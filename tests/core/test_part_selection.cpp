@@ -90,7 +90,7 @@ TEST_CASE("Part choice: a point inside a part chooses it over a larger one besid
 
 TEST_CASE("Part choice: the region of interest limits which parts may be chosen") {
   PlannerConfig config;
-  config.segmentation.part.region = {440, 200, 20, 20};  // touches the small bar's left end only
+  config.segmentation.part.region = {440, 230, 20, 20};  // touches the small bar's left end only
   const PlanResult r = plan_on(two_bars(), config);
   REQUIRE(r.status == Status::Ok);
   CHECK(centroid_near(r, 480, 240));
