@@ -57,6 +57,8 @@ std::string part_json(const PartSummary& p) {
          ",\"threshold\":" + std::to_string(p.threshold) +
          ",\"polarity\":\"" + (p.part_darker ? "darker" : "brighter") + "\"" +
          ",\"parts_in_view\":" + std::to_string(p.parts_in_view) +
+         ",\"parts_in_order\":" + std::to_string(p.parts_in_order) +
+         ",\"rank\":" + std::to_string(p.rank) +
          ",\"bbox\":[" + std::to_string(p.min_x) + "," + std::to_string(p.min_y) + "," +
          std::to_string(p.max_x) + "," + std::to_string(p.max_y) + "]}";
 }

@@ -68,6 +68,48 @@ void parse_threshold(const Setting& s, SegmentationConfig& segmentation) {
   segmentation.threshold_mode = ThresholdMode::Fixed;
 }
 
+// "X,Y,..." as `count` whole numbers in [min, max]; false when the text is not that.
+bool parse_integers(const std::string& text, int count, long min, long max, long* out) {
+  std::size_t start = 0;
+  for (int i = 0; i < count; ++i) {
+    const std::size_t comma = text.find(',', start);
+    if ((i + 1 < count) != (comma != std::string::npos)) return false;
+    try {
+      out[i] = parse_integer("", text.substr(start, i + 1 < count ? comma - start
+                                                                   : std::string::npos),
+                             min, max);
+    } catch (const CliError&) {
+      return false;
+    }
+    start = comma + 1;
+  }
+  return true;
+}
+
+void parse_part(const Setting& s, PartSelection& part) {
+  if (s.value == "largest") {
+    part.choice = PartChoice::Largest;
+    return;
+  }
+  const std::string nearest = "nearest ";
+  long point[2];
+  if (s.value.rfind(nearest, 0) != 0 ||
+      !parse_integers(s.value.substr(nearest.size()), 2, -65535, 65535, point))
+    throw CliError(name_of(s) + ": '" + s.value +
+                   "' is not largest or nearest X,Y (whole pixels, e.g. nearest 320,240)");
+  part.choice = PartChoice::Nearest;
+  part.point_x = int(point[0]);
+  part.point_y = int(point[1]);
+}
+
+RegionOfInterest parse_region(const Setting& s) {
+  long v[4];
+  if (!parse_integers(s.value, 4, 0, 65535, v) || v[2] == 0 || v[3] == 0)
+    throw CliError(name_of(s) + ": '" + s.value +
+                   "' is not X,Y,W,H (whole pixels, width and height at least 1)");
+  return {int(v[0]), int(v[1]), int(v[2]), int(v[3])};
+}
+
 CostWeights parse_weights(const Setting& s) {
   double w[3];
   std::size_t start = 0;
@@ -111,6 +153,12 @@ void apply(const Setting& s, PlanSettings& settings, Lengths& lengths) {
   } else if (k == "min-area") {
     c.segmentation.min_part_area_px =
         std::uint32_t(parse_integer(name_of(s), s.value, 1, long(kMaxPixels)));
+  } else if (k == "part") {
+    parse_part(s, c.segmentation.part);
+  } else if (k == "roi") {
+    c.segmentation.part.region = parse_region(s);
+  } else if (k == "part-fallbacks") {
+    c.part_fallbacks = int(parse_integer(name_of(s), s.value, 0, kMaxPartFallbacks));
   } else if (k == "alternatives") {
     c.alternatives = int(parse_integer(name_of(s), s.value, 0, kMaxAlternatives));
   } else if (k == "mm-per-px") {
@@ -137,7 +185,7 @@ const std::vector<std::string>& planner_setting_keys() {
       "max-opening", "finger-width", "finger-depth", "clearance",    "threshold",
       "polarity",    "bound",        "weights",      "max-level",    "alternatives",
       "mm-per-px",
-      "min-area"};
+      "min-area",    "part",         "roi",          "part-fallbacks"};
   return keys;
 }
 
@@ -153,7 +201,11 @@ bool PlanSettingsBuilder::take(const std::string& option, Arguments& arguments) 
   const std::string key = option.rfind("--", 0) == 0 ? option.substr(2) : "";
   const auto& keys = planner_setting_keys();
   if (std::find(keys.begin(), keys.end(), key) == keys.end()) return false;
-  command_line_.push_back(Setting{key, arguments.value(option), option});
+  std::string value = arguments.value(option);
+  // "--part nearest X,Y" spells its point as the next word.
+  if (key == "part" && value == "nearest" && !arguments.done())
+    value += " " + arguments.value(option);
+  command_line_.push_back(Setting{key, value, option});
   return true;
 }
 

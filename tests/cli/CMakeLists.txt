@@ -5,6 +5,7 @@ if(TARGET quadgrasp_host AND TARGET quadgrasp)
     cli_errors_test.cpp
     cli_batch_test.cpp
     cli_pick_test.cpp
+    cli_part_test.cpp
   )
   target_link_libraries(quadgrasp_cli_tests PRIVATE quadgrasp_host quadgrasp_test_main)
   target_include_directories(quadgrasp_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../host)

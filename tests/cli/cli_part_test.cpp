@@ -1,0 +1,108 @@
+// --part, --roi and --part-fallbacks end to end: which part the command plans, what the result
+// says about it, and one line and exit 2 for each bad value.
+#include <catch2/catch.hpp>
+
+#include "cli_run.hpp"
+
+using namespace quadgrasp::test;
+
+namespace {
+
+struct Box {
+  int x0, y0, x1, y1;
+};
+
+// White boxes on a 320 x 200 black frame, written as a PGM file.
+std::string scene(ScratchDir& dir, const std::string& name, std::initializer_list<Box> boxes) {
+  const int w = 320, h = 200;
+  std::string pixels(std::size_t(w) * h, '\0');
+  for (const Box& b : boxes)
+    for (int y = b.y0; y < b.y1; ++y)
+      for (int x = b.x0; x < b.x1; ++x) pixels[std::size_t(y) * w + x] = '\xff';
+  const std::string path = dir.file(name);
+  write_bytes(path, "P5\n320 200\n255\n" + pixels);
+  return path;
+}
+
+// A 180 x 180 square, wider than the 160 px opening every way, and a 40 x 30 bar beside it.
+std::string square_and_bar(ScratchDir& dir) {
+  return scene(dir, "square_and_bar.pgm", {{10, 10, 190, 190}, {240, 85, 280, 115}});
+}
+
+// A 60 x 40 bar (2400 px) at the left, a 40 x 30 bar (1200 px) at the right.
+std::string two_bars(ScratchDir& dir) {
+  return scene(dir, "two_bars.pgm", {{30, 80, 90, 120}, {240, 85, 280, 115}});
+}
+
+}  // namespace
+
+TEST_CASE("a part without a grasp hands over to the next, and the result says so",
+          "[cli][part]") {
+  ScratchDir dir;
+  const std::string image = square_and_bar(dir);
+  const CliRun json = run_cli({"plan", image, "--json"}, dir);
+  REQUIRE(json.status == 0);
+  const Json j = parse_json(json.out);
+  CHECK(j["status"].text == "ok");
+  CHECK(j["part"]["area_px"].number == 1200);
+  CHECK(j["part"]["rank"].number == 1);
+  CHECK(j["part"]["parts_in_order"].number == 2);
+  const CliRun text = run_cli({"plan", image}, dir);
+  CHECK(text.out.find("part 2 of 2 in order: the 1 before it had no grasp") != std::string::npos);
+
+  const CliRun only_first = run_cli({"plan", image, "--json", "--part-fallbacks", "0"}, dir);
+  const Json first = parse_json(only_first.out);
+  CHECK(first["status"].text == "no_grasp");
+  CHECK(first["part"]["rank"].number == 0);
+  CHECK(first["part"]["area_px"].number == 180 * 180);
+}
+
+TEST_CASE("--part nearest X,Y and --roi choose the part; a config file may say the same",
+          "[cli][part]") {
+  ScratchDir dir;
+  const std::string image = two_bars(dir);
+  auto area_of = [&](std::vector<std::string> options) {
+    std::vector<std::string> words = {"plan", image, "--json"};
+    words.insert(words.end(), options.begin(), options.end());
+    const CliRun r = run_cli(words, dir);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    return parse_json(r.out)["part"]["area_px"].number;
+  };
+  CHECK(area_of({}) == 2400);
+  CHECK(area_of({"--part", "largest"}) == 2400);
+  CHECK(area_of({"--part", "nearest", "300,20"}) == 1200);
+  CHECK(area_of({"--part=nearest", "0,0"}) == 2400);
+  CHECK(area_of({"--roi", "230,80,20,20"}) == 1200);
+  CHECK(area_of({"--roi", "0,0,320,200"}) == 2400);
+  const std::string config = dir.file("cell.conf");
+  write_bytes(config, "part = nearest 310,190\n");
+  CHECK(area_of({"--config", config}) == 1200);
+  CHECK(area_of({"--config", config, "--part", "largest"}) == 2400);
+}
+
+TEST_CASE("a bad --part, --roi or --part-fallbacks is one line naming the option, exit 2",
+          "[cli][part]") {
+  ScratchDir dir;
+  const std::string image = two_bars(dir);
+  const std::vector<std::vector<std::string>> bad = {
+      {"--part", "biggest"},        {"--part", "all"},           {"--part", "nearest"},
+      {"--part", "nearest", "1"},   {"--part", "nearest", "a,b"}, {"--part", "nearest", "1,2,3"},
+      {"--roi", "1,2,3"},           {"--roi", "0,0,0,5"},        {"--roi", "-1,0,5,5"},
+      {"--roi", "1,2,3,x"},         {"--part-fallbacks", "4"},   {"--part-fallbacks", "-1"},
+      {"--roi"}};
+  for (const auto& options : bad) {
+    std::vector<std::string> words = {"plan", image};
+    words.insert(words.end(), options.begin(), options.end());
+    const CliRun r = run_cli(words, dir);
+    INFO(options[0] << " " << (options.size() > 1 ? options[1] : ""));
+    CHECK(r.status == 2);
+    REQUIRE(r.err_lines().size() == 1);
+    CHECK(r.err.find(options[0].substr(0, options[0].find('='))) != std::string::npos);
+  }
+  const std::string config = dir.file("bad.conf");
+  write_bytes(config, "roi = 1,2\n");
+  const CliRun r = run_cli({"plan", image, "--config", config}, dir);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("roi") != std::string::npos);
+}
