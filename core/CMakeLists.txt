@@ -17,6 +17,7 @@ set(QUADGRASP_CORE_SOURCES
   src/candidate_store.cpp
   src/candidate_evaluation.cpp
   src/planner.cpp
+  src/scene_plan.cpp
   src/exhaustive_planner.cpp
 )
 list(TRANSFORM QUADGRASP_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)

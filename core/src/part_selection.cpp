@@ -72,6 +72,7 @@ PartChoiceMade choose_part(const RunTable& filled, int height, const std::uint32
     previous = best;
     first_scan = false;
   }
+  made.rank = rank;
   made.root = std::uint32_t(previous & 0x7fffffffu);
   made.found = true;
   made.clipped = (area[made.root] & kTouchesBorder) != 0;

@@ -23,6 +23,7 @@ struct PartChoiceMade {
   bool clipped = false;
   int parts_in_view = 0;   // components of at least the minimum area
   int parts_in_order = 0;  // of those, wholly in view and in the region
+  int rank = 0;            // the chosen part's rank (0 when only a clipped part could be)
 };
 
 // Chooses the component at `selection.rank` of the order: parts wholly in view before clipped

@@ -352,7 +352,7 @@ Status segment(const ImageView& image, const SegmentationConfig& config,
                   config.part, buffers.background.runs);
   part.parts_in_view = choice.parts_in_view;
   part.parts_in_order = choice.parts_in_order;
-  part.rank = choice.found && !choice.clipped ? config.part.rank : 0;
+  part.rank = choice.rank;
   rasterise(image, buffers.filled, buffers.component_area, config.min_part_area_px,
             choice.found ? choice.root : 0xffffffffu, part_mask, part);
   if (!choice.found) return without_part(Status::NoPart, part);

@@ -16,6 +16,7 @@ const char* status_name(Status status) {
     case Status::InvalidImage: return "invalid_image";
     case Status::InvalidConfig: return "invalid_config";
     case Status::CandidatesDropped: return "candidates_dropped";
+    case Status::PartsFull: return "parts_full";
   }
   return "unknown";
 }
@@ -35,6 +36,7 @@ const char* status_message(Status status) {
     case Status::InvalidConfig: return "a planner setting is out of its valid range";
     case Status::CandidatesDropped:
       return "the candidate store filled and no grasp was found among the candidates it kept";
+    case Status::PartsFull: return "more parts in view than the scene capacity; the first were planned";
   }
   return "unknown status";
 }

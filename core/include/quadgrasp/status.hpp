@@ -17,6 +17,8 @@ enum class Status : unsigned char {
   InvalidConfig,   // a PlannerConfig value out of its documented range
   CandidatesDropped,  // a level had more acceptable candidates than the store holds (the
                       // costliest were dropped) and no grasp was found among those kept
+  PartsFull,          // plan_every_part(): more parts in view than a ScenePlan holds (kMaxParts);
+                      // the first kMaxParts in order are planned
 };
 
 // A stable lower_snake_case name ("ok", "no_grasp", ...), for logs and JSON.

@@ -1,0 +1,71 @@
+// plan_every_part(): every part in view, in order, each with its own status and grasp.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "planning_fixture.hpp"
+#include "quadgrasp/scene_plan.hpp"
+
+using namespace quadgrasp;
+using namespace quadgrasp::test;
+
+namespace {
+
+ScenePlan& shared_scene() {
+  static ScenePlan scene;
+  return scene;
+}
+
+}  // namespace
+
+TEST_CASE("Scene: every part is planned in order, clipped ones listed after") {
+  Canvas canvas(640, 480);
+  canvas.fill_rectangle(170, 240, 240, 240, 0);  // no grasp: wider than the opening
+  canvas.fill_rectangle(450, 120, 90, 50, 0);
+  canvas.fill_rectangle(450, 360, 60, 40, 0);
+  canvas.fill_rectangle(630, 240, 40, 40, 0);    // touches the right border
+  ScenePlan& scene = shared_scene();
+  PlanResult last;
+  REQUIRE(plan_every_part(canvas.view(), PlannerConfig{}, shared_workspace(), scene, last) ==
+          Status::Ok);
+  REQUIRE(scene.count == 4);
+  CHECK(scene.parts[0].status == Status::NoGrasp);
+  CHECK(scene.parts[0].part.area_px == 240u * 240u);
+  CHECK(scene.parts[1].status == Status::Ok);
+  CHECK(std::abs(scene.parts[1].part.centroid.y - 120.0f) < 2.0f);
+  CHECK(scene.parts[2].status == Status::Ok);
+  CHECK(std::abs(scene.parts[2].part.centroid.y - 360.0f) < 2.0f);
+  CHECK(scene.parts[3].status == Status::PartClipped);
+  for (int i = 0; i < scene.count; ++i) CHECK(scene.parts[i].part.rank == i);
+  for (int i = 1; i < 3; ++i) {
+    const Grasp& g = scene.parts[i].grasp;
+    const Point2f c = scene.parts[i].part.centroid;
+    CHECK(std::abs(g.center.x - c.x) < 40.0f);  // the grasp is on its own part
+    CHECK(std::abs(g.center.y - c.y) < 30.0f);
+  }
+}
+
+TEST_CASE("Scene: more parts than the capacity is PartsFull, the first ones planned") {
+  Canvas canvas(640, 480);
+  int drawn = 0;
+  for (int row = 0; row < 6; ++row)
+    for (int column = 0; column < 8; ++column, ++drawn)
+      canvas.fill_rectangle(40.0f + 75.0f * column, 40.0f + 75.0f * row, 20.0f + column,
+                            16.0f + row, 0);
+  REQUIRE(drawn > kMaxParts);
+  ScenePlan& scene = shared_scene();
+  PlanResult last;
+  CHECK(plan_every_part(canvas.view(), PlannerConfig{}, shared_workspace(), scene, last) ==
+        Status::PartsFull);
+  CHECK(scene.count == kMaxParts);
+  for (int i = 1; i < scene.count; ++i)
+    CHECK(scene.parts[i].part.area_px <= scene.parts[i - 1].part.area_px);
+}
+
+TEST_CASE("Scene: a frame without a part lists none and says why") {
+  Canvas canvas(64, 48);
+  ScenePlan& scene = shared_scene();
+  PlanResult last;
+  CHECK(plan_every_part(canvas.view(), PlannerConfig{}, shared_workspace(), scene, last) ==
+        Status::NoPart);
+  CHECK(scene.count == 0);
+}
