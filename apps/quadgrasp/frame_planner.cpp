@@ -36,6 +36,10 @@ bool FramePlanner::plan_next(hal::Camera& camera, const std::string& path_for_er
   if (settings.exhaustive) {
     plan_exhaustive(frame_, settings.config, *workspace_, record.result);
   } else {
+    // Every part first, so that the workspace is left holding the chosen part's plan.
+    record.every_part = settings.every_part;
+    if (settings.every_part)
+      plan_every_part(frame_, settings.config, *workspace_, record.scene, record.result);
     plan(frame_, settings.config, *workspace_, record.result);
   }
   const auto stop = std::chrono::steady_clock::now();

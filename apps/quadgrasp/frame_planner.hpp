@@ -11,6 +11,7 @@
 #include "quadgrasp/host/overlay.hpp"
 #include "quadgrasp/host/pgm_reader.hpp"
 #include "quadgrasp/plan_result.hpp"
+#include "quadgrasp/scene_plan.hpp"
 #include "quadgrasp/workspace.hpp"
 
 namespace quadgrasp::cli {
@@ -25,6 +26,8 @@ struct PlanRecord {
   int width = 0;
   int height = 0;
   PlanResult result;
+  bool every_part = false;      // --part all: `scene` is valid
+  ScenePlan scene;
   double time_us = 0.0;         // plan() alone, not the file read
 };
 

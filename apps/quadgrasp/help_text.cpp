@@ -13,8 +13,9 @@ namespace quadgrasp::cli {
   "  --threshold V|otsu  fixed grey threshold 0..254, or Otsu's (default otsu)\n"              \
   "  --polarity P        auto (from the frame border), brighter or darker part (default auto)\n" \
   "  --min-area PX       smallest part in px; smaller specks are ignored (default 10)\n"      \
-  "  --part largest|nearest X,Y  the part to plan: the largest wholly in view, or the one\n"   \
-  "                      nearest the pixel X,Y (default largest)\n"                           \
+  "  --part largest|all|nearest X,Y  the part to plan: the largest wholly in view, every\n" \
+  "                      part as well (all), or the one nearest the pixel X,Y (default\n"     \
+  "                      largest)\n"                                                           \
   "  --roi X,Y,W,H       choose only parts with a pixel in this rectangle (default: frame)\n" \
   "  --part-fallbacks N  parts after the chosen one tried when it has no grasp, 0..3\n"       \
   "                      (default 3)\n"                                                        \

@@ -52,6 +52,11 @@ std::string rejected_json(const Rejections& r) {
   return out + "}";
 }
 
+std::string bbox_json(const PartSummary& p) {
+  return "[" + std::to_string(p.min_x) + "," + std::to_string(p.min_y) + "," +
+         std::to_string(p.max_x) + "," + std::to_string(p.max_y) + "]";
+}
+
 std::string part_json(const PartSummary& p) {
   return "{\"area_px\":" + std::to_string(p.area_px) + ",\"centroid\":" + point(p.centroid) +
          ",\"threshold\":" + std::to_string(p.threshold) +
@@ -59,8 +64,22 @@ std::string part_json(const PartSummary& p) {
          ",\"parts_in_view\":" + std::to_string(p.parts_in_view) +
          ",\"parts_in_order\":" + std::to_string(p.parts_in_order) +
          ",\"rank\":" + std::to_string(p.rank) +
-         ",\"bbox\":[" + std::to_string(p.min_x) + "," + std::to_string(p.min_y) + "," +
-         std::to_string(p.max_x) + "," + std::to_string(p.max_y) + "]}";
+         ",\"bbox\":" + bbox_json(p) + "}";
+}
+
+// --part all: one object a part, in order; the grasp null unless that part has one.
+std::string parts_json(const ScenePlan& scene, double mm_per_px) {
+  std::string out = ",\"parts_status\":\"" + std::string(status_name(scene.status)) +
+                    "\",\"parts\":[";
+  for (int i = 0; i < scene.count; ++i) {
+    const PartPlan& p = scene.parts[i];
+    out += std::string(i ? "," : "") + "{\"area_px\":" + std::to_string(p.part.area_px) +
+           ",\"bbox\":" + bbox_json(p.part) + ",\"centroid\":" + point(p.part.centroid) +
+           ",\"clipped\":" + (p.status == Status::PartClipped ? "true" : "false") +
+           ",\"status\":\"" + status_name(p.status) + "\",\"grasp\":" +
+           (p.status == Status::Ok ? grasp_json(p.grasp, mm_per_px) : "null") + "}";
+  }
+  return out + "]";
 }
 
 }  // namespace
@@ -110,6 +129,7 @@ std::string plan_json(const PlanRecord& record, double mm_per_px) {
          ",\"candidates\":" + std::to_string(r.candidates) +
          ",\"rejected\":" + rejected_json(r.rejected) + ",\"part\":" + part_json(r.part) +
          ",\"truncated\":" + (r.truncated ? "true" : "false");
+  if (record.every_part) out += parts_json(record.scene, mm_per_px);
   if (mm_per_px > 0.0) out += ",\"mm_per_px\":" + number(mm_per_px, 6);
   out += ",\"time_us\":" + number(record.time_us, 1) + "}";
   return out;

@@ -31,6 +31,7 @@ PlanOutcome outcome_of(const PlanRecord& record) {
     case Status::PoolFull:
     case Status::BudgetSpent:
     case Status::BoundaryFull:
+    case Status::PartsFull:
     case Status::CandidatesDropped: return {"no_grasp", detail, kExitNoGrasp};
     case Status::RunsFull: return {"no_part", detail, kExitNoGrasp};
     case Status::NoPart: return {"no_part", detail, kExitNoGrasp};

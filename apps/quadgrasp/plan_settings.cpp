@@ -86,8 +86,9 @@ bool parse_integers(const std::string& text, int count, long min, long max, long
   return true;
 }
 
-void parse_part(const Setting& s, PartSelection& part) {
-  if (s.value == "largest") {
+void parse_part(const Setting& s, PartSelection& part, bool& every_part) {
+  every_part = s.value == "all";
+  if (s.value == "largest" || every_part) {
     part.choice = PartChoice::Largest;
     return;
   }
@@ -96,7 +97,7 @@ void parse_part(const Setting& s, PartSelection& part) {
   if (s.value.rfind(nearest, 0) != 0 ||
       !parse_integers(s.value.substr(nearest.size()), 2, -65535, 65535, point))
     throw CliError(name_of(s) + ": '" + s.value +
-                   "' is not largest or nearest X,Y (whole pixels, e.g. nearest 320,240)");
+                   "' is not largest, all or nearest X,Y (whole pixels, e.g. nearest 320,240)");
   part.choice = PartChoice::Nearest;
   part.point_x = int(point[0]);
   part.point_y = int(point[1]);
@@ -154,7 +155,7 @@ void apply(const Setting& s, PlanSettings& settings, Lengths& lengths) {
     c.segmentation.min_part_area_px =
         std::uint32_t(parse_integer(name_of(s), s.value, 1, long(kMaxPixels)));
   } else if (k == "part") {
-    parse_part(s, c.segmentation.part);
+    parse_part(s, c.segmentation.part, settings.every_part);
   } else if (k == "roi") {
     c.segmentation.part.region = parse_region(s);
   } else if (k == "part-fallbacks") {
@@ -226,6 +227,8 @@ PlanSettings PlanSettingsBuilder::resolve() const {
     throw CliError("--max-opening: " + std::to_string(g.max_opening_px) +
                    " px leaves no opening beyond twice the clearance (" +
                    std::to_string(g.clearance_px) + " px each side)");
+  if (settings.every_part && settings.exhaustive)
+    throw CliError("--part all: plans with the quadtree planner, not with --exhaustive");
   if (validate(settings.config) != Status::Ok)
     throw CliError(std::string("the planner settings are invalid: ") +
                    status_message(validate(settings.config)));

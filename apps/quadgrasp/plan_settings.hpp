@@ -16,6 +16,7 @@ struct PlanSettings {
   PlannerConfig config;    // ready to plan with after resolve()
   double mm_per_px = 0.0;  // 0: not given
   bool exhaustive = false; // plan_exhaustive() instead of the quadtree planner
+  bool every_part = false; // --part all: every part planned as well (plan_every_part())
 };
 
 // Collects the settings while a command line is parsed.

@@ -33,6 +33,23 @@ std::string grasp_lines(const Grasp& g, double mm_per_px) {
   return out;
 }
 
+// --part all: one line a part, in order.
+std::string part_lines(const ScenePlan& scene) {
+  std::string out = format("parts   %d planned%s\n", scene.count,
+                           scene.status == Status::PartsFull ? ", more in view (parts_full)" : "");
+  for (int i = 0; i < scene.count; ++i) {
+    const PartPlan& p = scene.parts[i];
+    out += format("  #%-3d %6u px  centroid (%.1f, %.1f)  ", i + 1, p.part.area_px,
+                  p.part.centroid.x, p.part.centroid.y);
+    if (p.status == Status::Ok)
+      out += format("grasp centre (%.2f, %.2f) width %.2f px angle %.1f deg\n", p.grasp.center.x,
+                    p.grasp.center.y, p.grasp.width_px, p.grasp.angle_deg);
+    else
+      out += format("%s\n", status_name(p.status));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string plan_summary(const PlanRecord& record, double mm_per_px) {
@@ -56,6 +73,7 @@ std::string plan_summary(const PlanRecord& record, double mm_per_px) {
       out += format("choice  part %d of %d in order: the %d before it had no grasp\n",
                     r.part.rank + 1, r.part.parts_in_order, r.part.rank);
   }
+  if (record.every_part) out += part_lines(record.scene);
   out += format("search  %d level%s, %u candidates; rejected:", r.level,
                 r.level == 1 ? "" : "s", r.candidates);
   for (const RejectionField& field : kRejectionFields)

@@ -86,7 +86,7 @@ TEST_CASE("a bad --part, --roi or --part-fallbacks is one line naming the option
   ScratchDir dir;
   const std::string image = two_bars(dir);
   const std::vector<std::vector<std::string>> bad = {
-      {"--part", "biggest"},        {"--part", "all"},           {"--part", "nearest"},
+      {"--part", "biggest"},        {"--part", "every"},         {"--part", "nearest"},
       {"--part", "nearest", "1"},   {"--part", "nearest", "a,b"}, {"--part", "nearest", "1,2,3"},
       {"--roi", "1,2,3"},           {"--roi", "0,0,0,5"},        {"--roi", "-1,0,5,5"},
       {"--roi", "1,2,3,x"},         {"--part-fallbacks", "4"},   {"--part-fallbacks", "-1"},
@@ -105,4 +105,47 @@ TEST_CASE("a bad --part, --roi or --part-fallbacks is one line naming the option
   const CliRun r = run_cli({"plan", image, "--config", config}, dir);
   CHECK(r.status == 2);
   CHECK(r.err.find("roi") != std::string::npos);
+}
+
+TEST_CASE("--part all on the coins photo: every coin wholly in view gets a grasp on itself",
+          "[cli][part]") {
+  ScratchDir dir;
+  const std::string image = data("images/skimage/coins.pgm");
+  const CliRun r = run_cli({"plan", image, "--json", "--part", "all"}, dir);
+  REQUIRE(r.status == 0);
+  const Json j = parse_json(r.out);
+  CHECK(j["parts_status"].text == "ok");
+  const auto& parts = j["parts"].items;
+  int graspable = 0, clipped = 0;
+  for (const Json& part : parts) {
+    if (part["clipped"].boolean) {
+      ++clipped;
+      CHECK(part["status"].text == "clipped");
+      CHECK(part["grasp"].is_null());
+      continue;
+    }
+    INFO("part at " << part["centroid"].items[0].number << "," << part["centroid"].items[1].number);
+    REQUIRE(part["status"].text == "ok");
+    ++graspable;
+    const Json& g = part["grasp"];
+    const auto& box = part["bbox"].items;
+    for (const char* contact : {"p1", "p2"}) {
+      const double x = g[contact].items[0].number, y = g[contact].items[1].number;
+      CHECK(x >= box[0].number - 1.0);
+      CHECK(x <= box[2].number + 1.0);
+      CHECK(y >= box[1].number - 1.0);
+      CHECK(y <= box[3].number + 1.0);
+    }
+    CHECK(g["width_px"].number <= 156.0);
+  }
+  // 24 coins: 23 wholly in view, the top-left ones merged with the photo's upper edge.
+  CHECK(graspable == 23);
+  CHECK(clipped >= 1);
+  // The top-level grasp stays the chosen (largest) part's: the first of the list.
+  CHECK(j["grasp"]["p1"].items[0].number == parts[0]["grasp"]["p1"].items[0].number);
+  CHECK(j["part"]["area_px"].number == parts[0]["area_px"].number);
+
+  const CliRun text = run_cli({"plan", image, "--part", "all"}, dir);
+  CHECK(text.out.find("parts   26 planned") != std::string::npos);
+  CHECK(text.out.find("  #23 ") != std::string::npos);
 }
