@@ -63,7 +63,16 @@ void FramePlanner::write_overlay(const std::string& path, const PlanRecord& reco
                                  const host::OverlayOptions& options) const {
   if (!record.read) return;
   host::RgbImage picture;
-  host::draw_overlay(frame_, *workspace_, record.result, gripper, options, picture);
+  std::vector<Grasp> other_grasps;
+  for (int i = 0; record.every_part && i < record.scene.count; ++i) {
+    const PartPlan& part = record.scene.parts[i];
+    if (part.status == Status::Ok && part.part.rank != record.result.part.rank)
+      other_grasps.push_back(part.grasp);
+  }
+  host::OverlayOptions with_parts = options;
+  with_parts.other_grasps = other_grasps.data();
+  with_parts.other_grasp_count = int(other_grasps.size());
+  host::draw_overlay(frame_, *workspace_, record.result, gripper, with_parts, picture);
   const host::WriteResult written = host::write_ppm(path, picture);
   if (!written.ok) throw CliError(written.message);
 }

@@ -1,6 +1,7 @@
 // --part, --roi and --part-fallbacks end to end: which part the command plans, what the result
 // says about it, and one line and exit 2 for each bad value.
 #include <catch2/catch.hpp>
+#include <cstdio>
 
 #include "cli_run.hpp"
 
@@ -148,4 +149,35 @@ TEST_CASE("--part all on the coins photo: every coin wholly in view gets a grasp
   const CliRun text = run_cli({"plan", image, "--part", "all"}, dir);
   CHECK(text.out.find("parts   26 planned") != std::string::npos);
   CHECK(text.out.find("  #23 ") != std::string::npos);
+}
+
+namespace {
+
+// Pixels of a binary PPM (P6, maxval 255) where green clearly dominates: the finger pads.
+int green_pixels(const std::string& ppm) {
+  const std::string bytes = read_bytes(ppm);
+  int width = 0, height = 0, maxval = 0, offset = 0;
+  REQUIRE(std::sscanf(bytes.c_str(), "P6 %d %d %d%n", &width, &height, &maxval, &offset) == 3);
+  const std::size_t start = std::size_t(offset) + 1;
+  REQUIRE(bytes.size() == start + std::size_t(width) * height * 3);
+  int count = 0;
+  for (std::size_t i = start; i < bytes.size(); i += 3) {
+    const int r = static_cast<unsigned char>(bytes[i]), g = static_cast<unsigned char>(bytes[i + 1]),
+              b = static_cast<unsigned char>(bytes[i + 2]);
+    count += g > r + 60 && g > b + 60;
+  }
+  return count;
+}
+
+}  // namespace
+
+TEST_CASE("--part all draws every part's grasp on the overlay", "[cli][part]") {
+  ScratchDir dir;
+  const std::string image = data("images/skimage/coins.pgm");
+  REQUIRE(run_cli({"plan", image, "--overlay", dir.file("one.ppm")}, dir).status == 0);
+  REQUIRE(run_cli({"plan", image, "--part", "all", "--overlay", dir.file("all.ppm")}, dir)
+              .status == 0);
+  const int one = green_pixels(dir.file("one.ppm")), all = green_pixels(dir.file("all.ppm"));
+  CHECK(one > 0);
+  CHECK(all > 15 * one);  // 23 grasps' pads, some overlapping the photo's edge
 }

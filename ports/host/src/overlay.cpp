@@ -114,6 +114,8 @@ void draw_overlay(const ImageView& frame, const Workspace& workspace, const Plan
   if (!workspace_describes(workspace, frame, result.status)) return;
   paint_part(workspace, canvas);
   if (options.windows) paint_windows(workspace, canvas);
+  for (int i = 0; i < options.other_grasp_count; ++i)
+    paint_grasp(options.other_grasps[i], gripper, canvas, false);
   if (result.status != Status::Ok) return;
   const int alternatives = result.alternative_count < 0 ? 0
                            : result.alternative_count > kMaxAlternatives

@@ -16,6 +16,9 @@ namespace quadgrasp::host {
 
 struct OverlayOptions {
   bool windows = false;  // draw the quadtree windows of every level expanded
+  // Grasps of the other parts in view (--part all), drawn as fully as the chosen one's.
+  const Grasp* other_grasps = nullptr;
+  int other_grasp_count = 0;
 };
 
 // Corners, in order, of a finger pad: the contact, the direction pointing away from the part,
