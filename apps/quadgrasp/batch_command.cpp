@@ -114,7 +114,7 @@ int run_batch(const std::vector<std::string>& words) {
   BatchOutput csv, jsonl;
   csv.open(command.csv);
   jsonl.open(command.jsonl);
-  csv.write(csv_header());
+  csv.write(csv_header(settings.every_part));
 
   const bool progress = !command.quiet && ::isatty(STDERR_FILENO);
   FramePlanner planner;
@@ -123,7 +123,7 @@ int run_batch(const std::vector<std::string>& words) {
   PlanRecord record;
   while (planner.plan_next(camera, settings, record)) {
     tally.add(record);
-    csv.write(csv_row(record, settings.mm_per_px));
+    csv.write(csv_rows(record, settings.mm_per_px));
     jsonl.write(plan_json(record, settings.mm_per_px) + "\n");
     if (progress) {
       std::fprintf(stderr, "\r\033[K%zu/%zu %s", camera.served(), camera.size(),

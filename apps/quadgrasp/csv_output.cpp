@@ -23,9 +23,10 @@ std::string number(double v, int decimals) {
 
 }  // namespace
 
-std::string csv_header() {
-  return "path,status,detail,width,height,p1_x,p1_y,p2_x,p2_y,center_x,center_y,angle_deg,"
-         "width_px,width_mm,cost,level,candidates,time_us,error\n";
+std::string csv_header(bool every_part) {
+  return std::string("path,status,detail,width,height,p1_x,p1_y,p2_x,p2_y,center_x,center_y,"
+                     "angle_deg,width_px,width_mm,cost,level,candidates,time_us,error") +
+         (every_part ? ",part\n" : "\n");
 }
 
 std::string csv_row(const PlanRecord& record, double mm_per_px) {
@@ -52,6 +53,22 @@ std::string csv_row(const PlanRecord& record, double mm_per_px) {
     row += ",,";
   }
   return row + field(record.read ? "" : record.read_error) + "\n";
+}
+
+std::string csv_rows(const PlanRecord& record, double mm_per_px) {
+  if (!record.every_part) return csv_row(record, mm_per_px);
+  std::string row = csv_row(record, mm_per_px);
+  if (!record.read || record.scene.count == 0) return row.insert(row.size() - 1, ",");
+  std::string rows;
+  PlanRecord part_record = record;
+  for (int i = 0; i < record.scene.count; ++i) {
+    const PartPlan& part = record.scene.parts[i];
+    part_record.result.status = part.status;
+    part_record.result.grasp = part.grasp;
+    row = csv_row(part_record, mm_per_px);
+    rows += row.insert(row.size() - 1, "," + std::to_string(i + 1));
+  }
+  return rows;
 }
 
 }  // namespace quadgrasp::cli

@@ -181,3 +181,22 @@ TEST_CASE("--part all draws every part's grasp on the overlay", "[cli][part]") {
   CHECK(one > 0);
   CHECK(all > 15 * one);  // 23 grasps' pads, some overlapping the photo's edge
 }
+
+TEST_CASE("batch --part all --csv: one row a part, numbered in order", "[cli][part]") {
+  ScratchDir dir;
+  const std::string csv = dir.file("parts.csv");
+  const CliRun r = run_cli(
+      {"batch", data("images/skimage/coins.pgm"), "--part", "all", "--csv", csv, "--quiet"}, dir);
+  REQUIRE(r.status == 0);
+  const std::vector<std::string> rows = CliRun::lines(read_bytes(csv));
+  REQUIRE(rows.size() == 27);
+  CHECK(rows[0].size() > 5);
+  CHECK(rows[0].substr(rows[0].size() - 5) == ",part");
+  int ok = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const std::string& row = rows[i];
+    CHECK(row.substr(row.rfind(',') + 1) == std::to_string(i));
+    ok += row.find(",ok,ok,") != std::string::npos;
+  }
+  CHECK(ok == 23);
+}
