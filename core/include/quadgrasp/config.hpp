@@ -72,7 +72,7 @@ constexpr std::size_t kMaxCandidatesPerLevel = QUADGRASP_MAX_CANDIDATES;
 // Grasps returned besides the best one.
 constexpr int kMaxAlternatives = QUADGRASP_MAX_ALTERNATIVES;
 // Parts one plan_every_part() call plans and reports (scene_plan.hpp); more is
-// Status::PartsFull. 32: a tray of small parts; scikit-image's coins photo has 24 components.
+// Status::PartsFull. 32: a tray of small parts; scikit-image's coins photo has 26.
 constexpr int kMaxParts = QUADGRASP_MAX_PARTS;
 // Further parts planned, at most, when the chosen one has no grasp: each is a whole plan, so
 // this bounds a frame's time at (1 + this) plans.
