@@ -6,6 +6,7 @@ set(QUADGRASP_CORE_SOURCES
   src/deterministic_math.cpp
   src/segmentation.cpp
   src/part_selection.cpp
+  src/median_filter.cpp
   src/surface_normal.cpp
   src/boundary_image.cpp
   src/quadtree.cpp

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "part_selection.hpp"
+#include "quadgrasp/median_filter.hpp"
 
 namespace quadgrasp {
 namespace {
@@ -333,9 +334,13 @@ std::uint8_t otsu_threshold(const std::uint32_t histogram[256]) {
   return static_cast<std::uint8_t>(best_t);
 }
 
-Status segment(const ImageView& image, const SegmentationConfig& config,
+Status segment(const ImageView& frame, const SegmentationConfig& config,
                SegmentationBuffers& buffers, const MutableImageView& part_mask,
                PartSummary& part) {
+  // The cleaned frame lives in the mask's memory: it is read until the runs are labelled, and
+  // the mask is written only after that.
+  if (config.median_radius > 0) median_filter(frame, config.median_radius, part_mask);
+  const ImageView image = config.median_radius > 0 ? part_mask.view() : frame;
   part = PartSummary{};
   part.min_x = image.width;
   part.min_y = image.height;

@@ -74,6 +74,8 @@ constexpr int kMaxAlternatives = QUADGRASP_MAX_ALTERNATIVES;
 // Parts one plan_every_part() call plans and reports (scene_plan.hpp); more is
 // Status::PartsFull. 32: a tray of small parts; scikit-image's coins photo has 26.
 constexpr int kMaxParts = QUADGRASP_MAX_PARTS;
+// Largest median clean-up radius (SegmentationConfig::median_radius): 7 x 7.
+constexpr int kMaxMedianRadius = 3;
 // Further parts planned, at most, when the chosen one has no grasp: each is a whole plan, so
 // this bounds a frame's time at (1 + this) plans.
 constexpr int kMaxPartFallbacks = 3;

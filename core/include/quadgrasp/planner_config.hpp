@@ -46,6 +46,9 @@ struct SegmentationConfig {
   Polarity polarity = Polarity::Auto;
   // Components smaller than this are specks: neither the part nor an obstacle.
   std::uint32_t min_part_area_px = 10;
+  // Median clean-up before thresholding, radius r (a (2r+1)^2 window; 2 = 5 x 5) for noisy
+  // photos; 0: off (the default: silhouettes and clean photos need none). At most 3.
+  int median_radius = 0;
   PartSelection part;
 };
 

@@ -1,0 +1,73 @@
+// Noisy photos: a small part in a large frame under Gaussian noise, with and without the median
+// clean-up. The noise is generated here, deterministically, so the test needs no image file.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdint>
+
+#include "planning_fixture.hpp"
+#include "quadgrasp/median_filter.hpp"
+
+using namespace quadgrasp;
+using namespace quadgrasp::test;
+
+namespace {
+
+// A 140 x 80 dark part (grey 60) on a light table (grey 190) in a 640 x 480 frame, plus
+// Gaussian noise of the given sigma (Box-Muller over a fixed 64-bit LCG), clamped to 0..255.
+Canvas noisy_part(double sigma, std::uint64_t seed) {
+  Canvas canvas(640, 480, 190);
+  canvas.fill_rectangle(300, 260, 140, 80, 20, 60);
+  std::uint64_t state = seed;
+  auto uniform = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return (double((state >> 11) & ((1ull << 53) - 1)) + 0.5) / double(1ull << 53);
+  };
+  for (std::uint8_t& pixel : canvas.pixels) {
+    const double noise = sigma * std::sqrt(-2.0 * std::log(uniform())) *
+                         std::cos(6.283185307179586 * uniform());
+    const double v = std::round(pixel + noise);
+    pixel = std::uint8_t(v < 0 ? 0 : v > 255 ? 255 : v);
+  }
+  return canvas;
+}
+
+}  // namespace
+
+TEST_CASE("Noisy part: sigma 40 defeats the plain threshold, a 5x5 median plans it") {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    INFO("seed " << seed);
+    const Canvas canvas = noisy_part(40.0, seed);
+    const PlanResult plain = plan_on(canvas);
+    CHECK(plain.status != Status::Ok);
+    PlannerConfig config;
+    config.segmentation.median_radius = 2;
+    const PlanResult cleaned = plan_on(canvas, config);
+    REQUIRE(cleaned.status == Status::Ok);
+    CHECK(std::abs(cleaned.part.centroid.x - 300.0f) < 3.0f);
+    CHECK(std::abs(cleaned.part.centroid.y - 260.0f) < 3.0f);
+    CHECK(std::abs(double(cleaned.part.area_px) - 140.0 * 80.0) < 0.05 * 140.0 * 80.0);
+    CHECK(cleaned.grasp.width_px <= grasp_opening_limit_px(config.gripper));
+  }
+}
+
+TEST_CASE("Median filter: a flat frame stays flat, a lone speck disappears, edges stay") {
+  Canvas canvas(32, 24, 100);
+  for (int y = 0; y < 24; ++y)
+    for (int x = 16; x < 32; ++x) canvas.at(x, y) = 200;
+  canvas.at(5, 5) = 255;
+  Canvas out(32, 24);
+  median_filter(canvas.view(), 2, {out.pixels.data(), 32, 24, 32});
+  CHECK(out.at(5, 5) == 100);
+  CHECK(out.at(0, 0) == 100);
+  CHECK(out.at(15, 10) == 100);
+  CHECK(out.at(16, 10) == 200);
+  CHECK(out.at(31, 23) == 200);
+}
+
+TEST_CASE("Median radius out of range is an invalid config") {
+  PlannerConfig config;
+  config.segmentation.median_radius = kMaxMedianRadius + 1;
+  CHECK(validate(config) == Status::InvalidConfig);
+  config.segmentation.median_radius = -1;
+  CHECK(validate(config) == Status::InvalidConfig);
+}
