@@ -162,6 +162,8 @@ void apply(const Setting& s, PlanSettings& settings, Lengths& lengths) {
   } else if (k == "min-area") {
     c.segmentation.min_part_area_px =
         std::uint32_t(parse_integer(name_of(s), s.value, 1, long(kMaxPixels)));
+  } else if (k == "median") {
+    c.segmentation.median_radius = int(parse_integer(name_of(s), s.value, 0, kMaxMedianRadius));
   } else if (k == "part") {
     parse_part(s, c.segmentation.part, settings.every_part);
   } else if (k == "roi") {
@@ -218,7 +220,7 @@ const std::vector<std::string>& planner_setting_keys() {
       "max-opening", "finger-width", "finger-depth", "clearance",    "threshold",
       "polarity",    "bound",        "weights",      "max-level",    "alternatives",
       "mm-per-px",   "downscale",    "calibration",
-      "min-area",    "part",         "roi",          "part-fallbacks"};
+      "min-area",    "median",       "part",         "roi",          "part-fallbacks"};
   return keys;
 }
 

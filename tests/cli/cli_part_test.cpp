@@ -200,3 +200,16 @@ TEST_CASE("batch --part all --csv: one row a part, numbered in order", "[cli][pa
   }
   CHECK(ok == 23);
 }
+
+TEST_CASE("--median R: 0..3, anything else one line naming it, exit 2", "[cli][part]") {
+  ScratchDir dir;
+  const std::string image = two_bars(dir);
+  CHECK(run_cli({"plan", image, "--median", "2"}, dir).status == 0);
+  for (const char* bad : {"4", "-1", "x", "1.5"}) {
+    const CliRun r = run_cli({"plan", image, "--median", bad}, dir);
+    INFO(bad);
+    CHECK(r.status == 2);
+    REQUIRE(r.err_lines().size() == 1);
+    CHECK(r.err.find("--median") != std::string::npos);
+  }
+}
