@@ -40,6 +40,10 @@ std::FILE* open_config(const std::string& path) {
 
 }  // namespace
 
+std::string setting_name(const Setting& s) {
+  return s.origin.rfind("--", 0) == 0 ? s.origin : s.origin + ": " + s.key;
+}
+
 std::vector<std::string> read_bounded_lines(const std::string& path) {
   std::FILE* file = open_config(path);
   std::vector<std::string> lines;
