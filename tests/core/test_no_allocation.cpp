@@ -5,6 +5,7 @@
 #include <new>
 
 #include "planning_fixture.hpp"
+#include "quadgrasp/scene_plan.hpp"
 
 extern "C" void* __libc_malloc(std::size_t);
 extern "C" void* __libc_calloc(std::size_t, std::size_t);
@@ -58,6 +59,32 @@ TEST_CASE("planning, found or not, and the exhaustive reference allocate nothing
   counting = false;
   CHECK(a == Status::Ok);
   CHECK(b == Status::NoGrasp);
+  CHECK(c == Status::Ok);
+  CHECK(allocations == 0);
+}
+
+TEST_CASE("every part, the hand-over to the next part and the median clean-up allocate nothing") {
+  Canvas scene(320, 200);
+  scene.fill_rectangle(100, 100, 180, 180, 0);  // no grasp: the next part is tried
+  scene.fill_rectangle(260, 100, 40, 30, 0);
+  static ScenePlan parts;
+  static PlanResult result;
+  PlannerConfig cleaned;
+  cleaned.segmentation.median_radius = 2;
+  cleaned.segmentation.part.choice = PartChoice::Nearest;
+  cleaned.segmentation.part.point_x = 300;
+  Workspace& ws = shared_workspace();
+  counting = true;
+  allocations = 0;
+  const Status a = plan(scene.view(), PlannerConfig{}, ws, result);
+  const int rank = result.part.rank;
+  const Status b = plan_every_part(scene.view(), PlannerConfig{}, ws, parts, result);
+  const Status c = plan(scene.view(), cleaned, ws, result);
+  counting = false;
+  CHECK(a == Status::Ok);
+  CHECK(rank == 1);
+  CHECK(b == Status::Ok);
+  CHECK(parts.count == 2);
   CHECK(c == Status::Ok);
   CHECK(allocations == 0);
 }
