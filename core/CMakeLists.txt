@@ -5,6 +5,8 @@ set(QUADGRASP_CORE_SOURCES
   src/planner_config.cpp
   src/deterministic_math.cpp
   src/segmentation.cpp
+  src/part_selection.cpp
+  src/median_filter.cpp
   src/surface_normal.cpp
   src/boundary_image.cpp
   src/quadtree.cpp
@@ -16,6 +18,7 @@ set(QUADGRASP_CORE_SOURCES
   src/candidate_store.cpp
   src/candidate_evaluation.cpp
   src/planner.cpp
+  src/scene_plan.cpp
   src/exhaustive_planner.cpp
 )
 list(TRANSFORM QUADGRASP_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)

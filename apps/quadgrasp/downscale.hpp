@@ -5,6 +5,7 @@
 // of its block), lengths and bounding boxes are N times larger, areas N*N.
 #include "quadgrasp/plan_result.hpp"
 #include "quadgrasp/planner_config.hpp"
+#include "quadgrasp/scene_plan.hpp"
 
 namespace quadgrasp::cli {
 
@@ -12,5 +13,8 @@ constexpr int kMaxDownscale = 8;
 
 GripperModel decimated_gripper(const GripperModel& gripper, int n);
 void to_original_pixels(PlanResult& result, int n);
+void to_original_pixels(ScenePlan& scene, int n);
+// --part nearest X,Y and --roi are given in the original frame's pixels.
+PartSelection decimated_selection(const PartSelection& selection, int n);
 
 }  // namespace quadgrasp::cli

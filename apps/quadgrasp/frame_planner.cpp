@@ -44,17 +44,25 @@ bool FramePlanner::plan_next(hal::Camera& camera, const std::string& path_for_er
   frame_ = n > 1 ? decimate(captured_frame, n) : captured_frame;
   PlannerConfig config = settings.config;
   config.gripper = decimated_gripper(settings.config.gripper, n);
+  config.segmentation.part = decimated_selection(settings.config.segmentation.part, n);
   planned_gripper_ = config.gripper;
   const auto start = std::chrono::steady_clock::now();
   if (settings.exhaustive) {
     plan_exhaustive(frame_, config, *workspace_, planned_);
   } else {
+    // Every part first, so that the workspace is left holding the chosen part's plan.
+    record.every_part = settings.every_part;
+    if (settings.every_part) plan_every_part(frame_, config, *workspace_, planned_scene_, planned_);
     plan(frame_, config, *workspace_, planned_);
   }
   const auto stop = std::chrono::steady_clock::now();
   record.time_us = std::chrono::duration<double, std::micro>(stop - start).count();
   record.result = planned_;
   to_original_pixels(record.result, n);
+  if (record.every_part) {
+    record.scene = planned_scene_;
+    to_original_pixels(record.scene, n);
+  }
   RobotGrasp robot;
   if (settings.calibration && record.result.status == Status::Ok &&
       robot_grasp(*settings.calibration, record.result.grasp, robot))
@@ -90,8 +98,17 @@ void FramePlanner::write_overlay(const std::string& path, const PlanRecord& reco
   if (!record.read) return;
   host::RgbImage picture;
   // Drawn on the frame as planned: with --downscale, the decimated one.
+  std::vector<Grasp> other_grasps;
+  for (int i = 0; record.every_part && i < planned_scene_.count; ++i) {
+    const PartPlan& part = planned_scene_.parts[i];
+    if (part.status == Status::Ok && part.part.rank != planned_.part.rank)
+      other_grasps.push_back(part.grasp);
+  }
+  host::OverlayOptions with_parts = options;
+  with_parts.other_grasps = other_grasps.data();
+  with_parts.other_grasp_count = int(other_grasps.size());
   host::draw_overlay(frame_, *workspace_, planned_, record.downscale > 1 ? planned_gripper_ : gripper,
-                     options, picture);
+                     with_parts, picture);
   const host::WriteResult written = host::write_ppm(path, picture);
   if (!written.ok) throw CliError(written.message);
 }

@@ -13,6 +13,7 @@
 #include "quadgrasp/host/overlay.hpp"
 #include "quadgrasp/host/pgm_reader.hpp"
 #include "quadgrasp/plan_result.hpp"
+#include "quadgrasp/scene_plan.hpp"
 #include "quadgrasp/workspace.hpp"
 
 namespace quadgrasp::cli {
@@ -29,6 +30,8 @@ struct PlanRecord {
   int downscale = 1;            // the frame was planned decimated N times (downscale.hpp)
   PlanResult result;            // in the original frame's pixels
   std::optional<RobotGrasp> robot;  // the grasp in the robot frame, with --calibration
+  bool every_part = false;      // --part all: `scene` is valid, in the original frame's pixels
+  ScenePlan scene;
   double time_us = 0.0;         // plan() alone, not the file read
 };
 
@@ -56,6 +59,7 @@ class FramePlanner {
   std::vector<std::uint8_t> capture_pixels_;  // --downscale: the whole frame before decimation
   ImageView frame_;                            // as planned
   PlanResult planned_;                         // in the planned frame's pixels, for pictures
+  ScenePlan planned_scene_;                    // --part all, the same
   GripperModel planned_gripper_;
 };
 

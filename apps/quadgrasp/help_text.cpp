@@ -13,6 +13,14 @@ namespace quadgrasp::cli {
   "  --threshold V|otsu  fixed grey threshold 0..254, or Otsu's (default otsu)\n"              \
   "  --polarity P        auto (from the frame border), brighter or darker part (default auto)\n" \
   "  --min-area PX       smallest part in px; smaller specks are ignored (default 10)\n"      \
+  "  --median R          median clean-up of a noisy photo before the threshold, radius\n"     \
+  "                      0..3 ((2R+1)^2 window; 2 = 5x5), 0 = off (default 0)\n"              \
+  "  --part largest|all|nearest X,Y  the part to plan: the largest wholly in view, every\n" \
+  "                      part as well (all), or the one nearest the pixel X,Y (default\n"     \
+  "                      largest)\n"                                                           \
+  "  --roi X,Y,W,H       choose only parts with a pixel in this rectangle (default: frame)\n" \
+  "  --part-fallbacks N  parts after the chosen one tried when it has no grasp, 0..3\n"       \
+  "                      (default 3)\n"                                                        \
   "  --bound X           upper bound on an acceptable cost (default 0.7)\n"                    \
   "  --weights a,b,c     cost weights of curvature, parallelism, centre distance\n"            \
   "                      (default 0.35,0.35,0.30)\n"                                           \

@@ -17,6 +17,7 @@ struct PlanSettings {
   PlannerConfig config;    // ready to plan with after resolve()
   double mm_per_px = 0.0;  // 0: not given
   bool exhaustive = false; // plan_exhaustive() instead of the quadtree planner
+  bool every_part = false; // --part all: every part planned as well (plan_every_part())
   int downscale = 1;       // plan the frame box-decimated N times (downscale.hpp)
   std::optional<calibration::PlaneMap> calibration;  // --calibration: pixels to robot mm
 };

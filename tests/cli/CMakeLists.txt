@@ -5,6 +5,7 @@ if(TARGET quadgrasp_host AND TARGET quadgrasp)
     cli_errors_test.cpp
     cli_batch_test.cpp
     cli_pick_test.cpp
+    cli_part_test.cpp
     cli_outputs_test.cpp
     cli_input_checks_test.cpp
     cli_newcomer_test.cpp
