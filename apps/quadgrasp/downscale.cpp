@@ -13,6 +13,7 @@ void to_original(Grasp& g, int n) {
   g.p2 = original(g.p2, n);
   g.center = original(g.center, n);
   g.width_px *= float(n);
+  g.finger_offset_px *= float(n);
 }
 
 void to_original(PartSummary& p, int n) {

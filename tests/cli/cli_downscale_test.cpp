@@ -73,6 +73,8 @@ TEST_CASE("plan --downscale N plans the decimated frame and reports the original
       for (int axis = 0; axis < 2; ++axis)
         CHECK(g[point][axis].number == Approx(mapped(o[point][axis].number, n)).margin(0.002));
     CHECK(g["width_px"].number == Approx(o["width_px"].number * n).margin(0.003));
+    REQUIRE(o["finger_offset_px"].number != 0);  // the bottle's pads sit off-centre
+    CHECK(g["finger_offset_px"].number == Approx(o["finger_offset_px"].number * n).margin(0.003));
     CHECK(g["angle_deg"].number == Approx(o["angle_deg"].number).margin(0.001));
     CHECK(g["cost"].number == o["cost"].number);
     CHECK(j["part"]["area_px"].number == a["part"]["area_px"].number * n * n);

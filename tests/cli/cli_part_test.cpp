@@ -58,7 +58,7 @@ TEST_CASE("a part without a grasp hands over to the next, and the result says so
   CHECK(first["part"]["area_px"].number == 180 * 180);
 }
 
-TEST_CASE("--part nearest X,Y and --roi choose the part; a config file may say the same",
+TEST_CASE("option --part nearest X,Y and --roi choose the part; a config file may say the same",
           "[cli][part]") {
   ScratchDir dir;
   const std::string image = two_bars(dir);
@@ -108,7 +108,7 @@ TEST_CASE("a bad --part, --roi or --part-fallbacks is one line naming the option
   CHECK(r.err.find("roi") != std::string::npos);
 }
 
-TEST_CASE("--part all on the coins photo: every coin wholly in view gets a grasp on itself",
+TEST_CASE("option --part all on the coins photo: every coin wholly in view gets a grasp on itself",
           "[cli][part]") {
   ScratchDir dir;
   const std::string image = data("images/skimage/coins.pgm");
@@ -171,7 +171,7 @@ int green_pixels(const std::string& ppm) {
 
 }  // namespace
 
-TEST_CASE("--part all draws every part's grasp on the overlay", "[cli][part]") {
+TEST_CASE("option --part all draws every part's grasp on the overlay", "[cli][part]") {
   ScratchDir dir;
   const std::string image = data("images/skimage/coins.pgm");
   REQUIRE(run_cli({"plan", image, "--overlay", dir.file("one.ppm")}, dir).status == 0);
@@ -201,7 +201,7 @@ TEST_CASE("batch --part all --csv: one row a part, numbered in order", "[cli][pa
   CHECK(ok == 23);
 }
 
-TEST_CASE("--median R: 0..3, anything else one line naming it, exit 2", "[cli][part]") {
+TEST_CASE("option --median R: 0..3, anything else one line naming it, exit 2", "[cli][part]") {
   ScratchDir dir;
   const std::string image = two_bars(dir);
   CHECK(run_cli({"plan", image, "--median", "2"}, dir).status == 0);
