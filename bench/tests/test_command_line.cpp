@@ -1,17 +1,8 @@
 #include <catch2/catch.hpp>
 
-#include "command_line.hpp"
+#include "parse_arguments.hpp"
 
 using namespace quadgrasp::bench;
-
-namespace {
-
-bool parse(std::vector<const char*> args, BenchOptions& options, std::string& error) {
-  args.insert(args.begin(), "quadgrasp-bench");
-  return parse_command_line(static_cast<int>(args.size()), args.data(), options, error);
-}
-
-}  // namespace
 
 TEST_CASE("no command runs everything with the defaults") {
   BenchOptions o;

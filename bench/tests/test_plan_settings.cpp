@@ -7,18 +7,9 @@
 #include <fstream>
 #include <string>
 
-#include "command_line.hpp"
+#include "parse_arguments.hpp"
 
 using namespace quadgrasp::bench;
-
-namespace {
-
-bool parse(std::vector<const char*> args, BenchOptions& options, std::string& error) {
-  args.insert(args.begin(), "quadgrasp-bench");
-  return parse_command_line(static_cast<int>(args.size()), args.data(), options, error);
-}
-
-}  // namespace
 
 TEST_CASE("the bench takes millimetres with --mm-per-px, and planner options") {
   BenchOptions o;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "cli_run.hpp"
+#include "one_error_line.hpp"
 
 using namespace quadgrasp::test;
 
@@ -60,13 +61,6 @@ void check_robot_grasp(const Json& grasp, const Map& m) {
   if (angle < 0) angle += 180;
   if (angle >= 180) angle -= 180;
   CHECK(robot["angle_deg"].number == Approx(angle).margin(0.01));
-}
-
-void check_one_error_line(const CliRun& r, const std::string& expected) {
-  INFO("stderr: " << r.err);
-  CHECK(r.status == 2);
-  REQUIRE(r.err_lines().size() == 1);
-  CHECK(r.err.find(expected) != std::string::npos);
 }
 
 }  // namespace

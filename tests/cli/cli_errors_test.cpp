@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "cli_run.hpp"
+#include "one_error_line.hpp"
 
 using namespace quadgrasp::test;
 
@@ -23,14 +24,6 @@ std::vector<Malformed> corpus() {
     cases.push_back({line.substr(0, tab), line.substr(tab + 1)});
   }
   return cases;
-}
-
-void check_one_error_line(const CliRun& r, const std::string& expected) {
-  INFO("stderr: " << r.err);
-  CHECK(r.status == 2);
-  REQUIRE(r.err_lines().size() == 1);
-  CHECK(r.err.rfind("quadgrasp: error: ", 0) == 0);
-  CHECK(r.err.find(expected) != std::string::npos);
 }
 
 }  // namespace

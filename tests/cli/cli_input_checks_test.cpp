@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cli_run.hpp"
+#include "one_error_line.hpp"
 
 using namespace quadgrasp::test;
 
@@ -14,14 +15,6 @@ namespace {
 
 const std::string kImage = data("images/kimia99/fish-01.pgm");
 const std::string kPickImage = data("images/mpeg7/bottle-01.pgm");
-
-void check_one_error_line(const CliRun& r, const std::string& expected) {
-  INFO("stderr: " << r.err);
-  CHECK(r.status == 2);
-  REQUIRE(r.err_lines().size() == 1);
-  CHECK(r.err.rfind("quadgrasp: error: ", 0) == 0);
-  CHECK(r.err.find(expected) != std::string::npos);
-}
 
 // RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF.
 bool valid_utf8(const std::string& text) {

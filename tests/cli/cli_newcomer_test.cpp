@@ -7,20 +7,13 @@
 #include <set>
 
 #include "cli_run.hpp"
+#include "one_error_line.hpp"
 
 using namespace quadgrasp::test;
 
 namespace {
 
 const std::string kImage = data("images/kimia99/fish-01.pgm");
-
-void check_one_error_line(const CliRun& r, const std::string& expected) {
-  INFO("stderr: " << r.err);
-  CHECK(r.status == 2);
-  REQUIRE(r.err_lines().size() == 1);
-  CHECK(r.err.rfind("quadgrasp: error: ", 0) == 0);
-  CHECK(r.err.find(expected) != std::string::npos);
-}
 
 std::string source_file(const std::string& relative) {
   return read_bytes(data("../../" + relative));

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cli_run.hpp"
+#include "one_error_line.hpp"
 
 using namespace quadgrasp::test;
 
@@ -18,14 +19,6 @@ mode_t lstat_mode(const std::string& path) {
   struct stat info {};
   REQUIRE(::lstat(path.c_str(), &info) == 0);
   return info.st_mode;
-}
-
-void check_one_error_line(const CliRun& r, const std::string& expected) {
-  INFO("stderr: " << r.err);
-  CHECK(r.status == 2);
-  REQUIRE(r.err_lines().size() == 1);
-  CHECK(r.err.rfind("quadgrasp: error: ", 0) == 0);
-  CHECK(r.err.find(expected) != std::string::npos);
 }
 
 // Runs quadgrasp through the shell with `redirections` (e.g. "> /dev/full").
