@@ -26,6 +26,14 @@ endif()
 # Install rules and the CMake package (docs/library.md).
 include(cmake/QuadgraspInstall.cmake)
 
+# The rooms outside core/ that need neither exceptions nor RTTI build with these. A sanitizer
+# build keeps RTTI: UBSan's vptr check needs the typeinfo of every polymorphic class the tests
+# touch.
+set(QUADGRASP_NO_RTTI -fno-rtti)
+if(QUADGRASP_SANITIZE)
+  set(QUADGRASP_NO_RTTI "")
+endif()
+
 add_subdirectory(core)
 add_subdirectory(hal)
 # The CANopen master is OS-free: every build has it, the bare-metal firmware included.

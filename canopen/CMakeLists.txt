@@ -3,14 +3,8 @@
 # binds it to a bus (ports/socketcan on Linux, an in-memory transport in the firmware).
 #   quadgrasp_canopen     frames, SDO client, NMT, heartbeat, EMCY, CiA 402, the hal::Gripper master
 #   quadgrasp_gripper_sim a CiA 402 gripper simulator (tests, the simulator program, the firmware)
-# The protocol code needs neither exceptions nor RTTI, and small targets want neither. A
-# sanitizer build (QUADGRASP_SANITIZE) keeps RTTI: UBSan's vptr check needs the typeinfo of
-# every polymorphic class the tests touch.
-set(no_rtti -fno-rtti)
-if(QUADGRASP_SANITIZE)
-  set(no_rtti "")
-endif()
-
+# The protocol code needs neither exceptions nor RTTI, and small targets want neither
+# (QUADGRASP_NO_RTTI: the top-level CMakeLists.txt says when RTTI is kept).
 add_library(quadgrasp_canopen STATIC
   src/frames.cpp
   src/texts.cpp
@@ -30,7 +24,7 @@ add_library(quadgrasp_canopen STATIC
 )
 target_include_directories(quadgrasp_canopen PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(quadgrasp_canopen PUBLIC quadgrasp_hal)
-target_compile_options(quadgrasp_canopen PRIVATE -fno-exceptions ${no_rtti} -Werror)
+target_compile_options(quadgrasp_canopen PRIVATE -fno-exceptions ${QUADGRASP_NO_RTTI} -Werror)
 
 add_library(quadgrasp_gripper_sim STATIC
   sim/src/cia402_gripper_sim.cpp
@@ -38,7 +32,7 @@ add_library(quadgrasp_gripper_sim STATIC
 )
 target_include_directories(quadgrasp_gripper_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sim/include>)
 target_link_libraries(quadgrasp_gripper_sim PUBLIC quadgrasp_canopen)
-target_compile_options(quadgrasp_gripper_sim PRIVATE -fno-exceptions ${no_rtti} -Werror)
+target_compile_options(quadgrasp_gripper_sim PRIVATE -fno-exceptions ${QUADGRASP_NO_RTTI} -Werror)
 
 quadgrasp_install_library(quadgrasp_canopen canopen HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 quadgrasp_install_library(quadgrasp_gripper_sim gripper_sim HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/sim/include)
@@ -51,4 +45,4 @@ add_library(quadgrasp_pick_rehearsal STATIC
   sim/src/pick_rehearsal.cpp
 )
 target_link_libraries(quadgrasp_pick_rehearsal PUBLIC quadgrasp_gripper_sim)
-target_compile_options(quadgrasp_pick_rehearsal PRIVATE -fno-exceptions ${no_rtti} -Werror)
+target_compile_options(quadgrasp_pick_rehearsal PRIVATE -fno-exceptions ${QUADGRASP_NO_RTTI} -Werror)

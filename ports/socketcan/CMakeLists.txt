@@ -4,11 +4,6 @@
 #   quadgrasp-gripper-sim the simulated drive of canopen/sim on a (virtual) CAN bus
 # Linux binding of the CANopen master (canopen/): the transport, the clock, the session the
 # programs use, and the programs. The OS-free protocol and the simulated drive live in canopen/.
-set(no_rtti -fno-rtti)
-if(QUADGRASP_SANITIZE)
-  set(no_rtti "")
-endif()
-
 add_library(quadgrasp_socketcan STATIC
   src/fd_can_transport.cpp
   src/socketcan_transport.cpp
@@ -17,7 +12,7 @@ add_library(quadgrasp_socketcan STATIC
 )
 target_include_directories(quadgrasp_socketcan PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(quadgrasp_socketcan PUBLIC quadgrasp_canopen)
-target_compile_options(quadgrasp_socketcan PRIVATE -fno-exceptions ${no_rtti} -Werror)
+target_compile_options(quadgrasp_socketcan PRIVATE -fno-exceptions ${QUADGRASP_NO_RTTI} -Werror)
 
 add_executable(quadgrasp-gripper-sim tools/gripper_sim_main.cpp)
 target_link_libraries(quadgrasp-gripper-sim PRIVATE quadgrasp_gripper_sim quadgrasp_socketcan)

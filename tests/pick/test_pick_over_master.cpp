@@ -12,6 +12,7 @@ using namespace quadgrasp;
 using canopen::ExitPolicy;
 using canopen::cia402::DriveState;
 using test::BusBench;
+using test::with_part;
 
 namespace {
 
@@ -37,12 +38,6 @@ std::vector<std::string> drive_alone(BusBench& bench, std::uint64_t ms) {
     while (bench.sim.pop(frame)) sent.push_back(test::candump_text(frame));
   }
   return sent;
-}
-
-gripper_sim::SimConfig with_part(float width_mm) {
-  gripper_sim::SimConfig drive;
-  drive.part_width_mm = width_mm;
-  return drive;
 }
 
 cli::PickExit exit_by(ExitPolicy policy, float release_width_mm = 0) {

@@ -122,6 +122,13 @@ inline bool any_starts_with(const std::vector<std::string>& frames, const std::s
   return false;
 }
 
+// A simulated drive with a part of this width between its jaws.
+inline gripper_sim::SimConfig with_part(float width_mm) {
+  gripper_sim::SimConfig config;
+  config.part_width_mm = width_mm;
+  return config;
+}
+
 inline hal::GraspRequest grasp_of(float width_mm, std::uint32_t timeout_ms = 5000) {
   return hal::GraspRequest{width_mm, 40.0f, 0.5f, 1.0f, 1.0f, timeout_ms};
 }

@@ -10,17 +10,8 @@ using canopen::cia402::DriveState;
 using hal::GraspOutcome;
 using hal::GripperFault;
 using test::BusBench;
+using test::with_part;
 using test::grasp_of;
-
-namespace {
-
-gripper_sim::SimConfig with_part(float width_mm) {
-  gripper_sim::SimConfig config;
-  config.part_width_mm = width_mm;
-  return config;
-}
-
-}  // namespace
 
 TEST_CASE("leave(Hold) after a grasp: no quick stop once the master is gone, jaws keep the part", "[leave]") {
   BusBench bench(with_part(30.0f));

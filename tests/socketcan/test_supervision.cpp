@@ -10,15 +10,10 @@ using canopen::cia402::DriveState;
 using hal::GraspOutcome;
 using hal::GripperFault;
 using test::BusBench;
+using test::with_part;
 using test::contains;
 
 namespace {
-
-gripper_sim::SimConfig with_part(float width_mm) {
-  gripper_sim::SimConfig config;
-  config.part_width_mm = width_mm;
-  return config;
-}
 
 std::size_t reads_of(const std::vector<std::string>& frames, const char* request) {
   return static_cast<std::size_t>(std::count(frames.begin(), frames.end(), request));
