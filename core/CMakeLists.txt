@@ -9,6 +9,7 @@ set(QUADGRASP_CORE_SOURCES
   src/median_filter.cpp
   src/surface_normal.cpp
   src/boundary_image.cpp
+  src/interior_blocks.cpp
   src/quadtree.cpp
   src/orientation_spread.cpp
   src/opposite_contact_search.cpp

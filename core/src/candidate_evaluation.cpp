@@ -51,7 +51,7 @@ void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, LevelStat
   Rejections& rejected = result_.rejected;
   ContactPair contacts;
   switch (find_opposite_contact(workspace_.boundary_image(), first_contact, opening_limit_px_,
-                                contacts)) {
+                                contacts, &workspace_.interior_blocks)) {
     case ContactSearch::Found: break;
     case ContactSearch::NoNormal: ++rejected.no_normal; return;
     case ContactSearch::NoOpposite: ++rejected.no_opposite; return;
@@ -64,10 +64,9 @@ void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, LevelStat
     ++rejected.outside_cone;
     return;
   }
-  Candidate c{contacts, 0, contact_curvature(contacts) / cone_rad_, worst / cone_rad_,
+  Candidate c{contacts, 0, 0, worst / cone_rad_,
               center_distance_feature(contacts.p1, contacts.axis, result_.part)};
-  c.cost = weighted_cost({c.curvature, c.parallelism, c.center_distance}, config_.weights);
-  if (c.cost > config_.acceptance_bound) {
+  if (!within_bound(c)) {
     ++rejected.over_bound;
     return;
   }
@@ -80,14 +79,26 @@ void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, LevelStat
 }
 
 // The paper's curvature carries both contacts: the grasp is as steady as its less steady
-// contact, so the larger of the two local spreads counts.
-float CandidateEvaluation::contact_curvature(const ContactPair& c) const {
-  const ImageView boundary_image = workspace_.boundary_image();
-  const auto spread_at = [&](Point2f p) {
-    return local_orientation_spread(boundary_image, static_cast<int>(std::lround(p.x)),
-                                    static_cast<int>(std::lround(p.y)), curvature_radius_px_);
+// contact, so the larger of the two local spreads counts. The cost only grows with the
+// curvature (the weights are not negative, and rounding keeps order), so a candidate over the
+// bound without it, or with the first contact's spread alone, is rejected before the spread
+// that could not save it is summed: most first contacts of a part without a grasp end here.
+bool CandidateEvaluation::within_bound(Candidate& c) const {
+  const auto cost_with = [&](float curvature) {
+    return weighted_cost({curvature, c.parallelism, c.center_distance}, config_.weights);
   };
-  return std::max(spread_at(c.p1), spread_at(c.p2));
+  if (cost_with(0.0f) > config_.acceptance_bound) return false;
+  const float first_spread = spread_at(c.contacts.p1);
+  if (cost_with(first_spread / cone_rad_) > config_.acceptance_bound) return false;
+  c.curvature = std::max(first_spread, spread_at(c.contacts.p2)) / cone_rad_;
+  c.cost = cost_with(c.curvature);
+  return c.cost <= config_.acceptance_bound;
+}
+
+float CandidateEvaluation::spread_at(Point2f contact) const {
+  return local_orientation_spread(workspace_.boundary_image(),
+                                  static_cast<int>(std::lround(contact.x)),
+                                  static_cast<int>(std::lround(contact.y)), curvature_radius_px_);
 }
 
 float CandidateEvaluation::worst_cone_angle(const ContactPair& c) const {
@@ -103,8 +114,8 @@ bool CandidateEvaluation::tilt_axis(ContactPair& contacts) const {
   const Point2f bisector = (1.0f / norm) * sum;
   if (angle_between(bisector, contacts.normal1) > cone_limit_rad_) return false;
   ContactPair tilted = contacts;
-  if (march_to_opposite(workspace_.boundary_image(), contacts.p1, bisector,
-                        opening_limit_px_, tilted) != ContactSearch::Found)
+  if (march_to_opposite(workspace_.boundary_image(), contacts.p1, bisector, opening_limit_px_,
+                        tilted, &workspace_.interior_blocks) != ContactSearch::Found)
     return false;
   contacts = tilted;
   return true;

@@ -27,7 +27,8 @@ class CandidateEvaluation {
   bool dropped_candidates() const { return dropped_candidates_; }
 
  private:
-  float contact_curvature(const ContactPair& contacts) const;
+  bool within_bound(Candidate& candidate) const;  // sets its curvature and cost when it is
+  float spread_at(Point2f contact) const;
   float worst_cone_angle(const ContactPair& contacts) const;
   bool tilt_axis(ContactPair& contacts) const;
   bool distinct_from_chosen(const ContactPair& contacts, int chosen) const;

@@ -3,6 +3,7 @@
 // cheapest feasible grasp overall wins.
 #include "candidate_evaluation.hpp"
 #include "plan_preparation.hpp"
+#include "quadgrasp/interior_blocks.hpp"
 #include "quadgrasp/planner.hpp"
 
 namespace quadgrasp {
@@ -10,6 +11,7 @@ namespace quadgrasp {
 Status plan_exhaustive(const ImageView& image, const PlannerConfig& config, Workspace& ws,
                        PlanResult& result) {
   if (prepare_part(image, config, ws, result, nullptr) != Status::Ok) return result.status;
+  mark_interior_blocks(ws.boundary_image(), result.part, ws.interior_blocks);
   CandidateEvaluation evaluation(config, ws, result);
   ws.candidate_count = 0;
   LevelStats& stats = result.levels[1];

@@ -6,6 +6,7 @@
 #include "quadgrasp/search_limits.hpp"
 
 namespace quadgrasp {
+long g_iters=0, g_calls=0, g_jumps=0; bool g_noblocks=false;
 namespace {
 
 constexpr float kSegmentSampleStep = 0.5f;  // px, as the independent checker samples
@@ -51,26 +52,66 @@ float reach_in_frame(const ImageView& image, Point2f origin, Point2f direction) 
   return reach;
 }
 
+// Where a ray leaves a square of interior blocks, with the divisions done once per ray.
+class InteriorCrossing {
+ public:
+  InteriorCrossing(Point2f origin, Point2f direction, float step)
+      : origin_(origin),
+        inverse_(Point2f{direction.x != 0.0f ? 1.0f / direction.x : 0.0f,
+                         direction.y != 0.0f ? 1.0f / direction.y : 0.0f}),
+        forward_(Point2f{direction.x > 0.0f ? 1.0f : 0.0f, direction.y > 0.0f ? 1.0f : 0.0f}),
+        moves_x_(direction.x != 0.0f),
+        moves_y_(direction.y != 0.0f),
+        inverse_step_(1.0f / step) {}
+
+  // The last step whose point is still in the square of blocks within depth - 1 of the block
+  // of pixel (x, y), where step `current`'s point is: all of them wholly interior. The 0.01 px
+  // margin exceeds the rounding here and in the march's own points, so the step returned is
+  // never outside the square.
+  int last_step_inside(int x, int y, int depth, int current) const {
+    constexpr float kFar = 3.0e38f;
+    const float reach = float(depth - 1) * kSide;
+    // Points whose nearest pixel is in the block starting at x0: [x0 - 0.5, x0 + side - 0.5).
+    const float low_x = float(unsigned(x) / kSide * kSide) - reach - 0.5f;
+    const float low_y = float(unsigned(y) / kSide * kSide) - reach - 0.5f;
+    const float across = 2.0f * reach + kSide;
+    const float leave_x = moves_x_ ? (low_x + forward_.x * across - origin_.x) * inverse_.x : kFar;
+    const float leave_y = moves_y_ ? (low_y + forward_.y * across - origin_.y) * inverse_.y : kFar;
+    const float leave = leave_x < leave_y ? leave_x : leave_y;
+    const int last = static_cast<int>((leave - 0.01f) * inverse_step_);
+    return last > current ? last : current;
+  }
+
+ private:
+  static constexpr unsigned kSide = InteriorBlocks::kSide;
+  Point2f origin_, inverse_, forward_;
+  bool moves_x_, moves_y_;
+  float inverse_step_;
+};
+
 // Distance from `origin` (inside) along the ray to the first point where the part ends. The
-// march reads one pixel per step, stepping the point incrementally; only the crossing itself
-// is refined bilinearly. This loop is the planner's hot path.
-float first_exit(const ImageView& image, Point2f origin, Point2f direction, float step,
-                 float reach) {
-  // A hundredth of a pixel of margin absorbs the drift of the incremental point.
+// march reads one pixel per step; only the crossing itself is refined bilinearly. Step k is at
+// origin + (k * step) * direction, computed afresh, so that skipping the steps through the
+// interior changes nothing but the time. This loop is the planner's hot path.
+float first_exit(const ImageView& image, const InteriorBlocks* interior, Point2f origin,
+                 Point2f direction, float step, float reach) {
   const float frame_reach = reach_in_frame(image, origin, direction) - 0.01f;
-  const Point2f delta = step * direction;
-  Point2f p = origin;
-  float t = 0.0f;
-  while (true) {
-    const float previous = t;
-    t += step;
+  const InteriorCrossing crossing(origin, direction, step);
+  for (int k = 1;; ++k) {
+    const float t = static_cast<float>(k) * step;
     if (t > reach + step) return kNotWithinReach;
     if (t >= frame_reach) return kLeftTheFrame;
-    p = p + delta;
+    const Point2f p = origin + t * direction;
     // p lies in [-0.5, size - 0.5), so truncation after +0.5 is the nearest pixel.
-    const std::uint8_t grey = image.row(static_cast<int>(p.y + 0.5f))[static_cast<int>(p.x + 0.5f)];
-    if (grey != 255 && part_indicator(image, p.x, p.y) < 0.5f)  // outside, or at the outline
-      return crossing_between(image, origin, direction, previous, t);
+    const int x = static_cast<int>(p.x + 0.5f), y = static_cast<int>(p.y + 0.5f);
+    // A jump makes the next step wait for this one, so only a deep block is worth one.
+    const int depth = interior ? interior->depth(x, y) : 0;
+    if (depth > 1) {
+      k = crossing.last_step_inside(x, y, depth, k);
+      continue;
+    }
+    if (image.row(y)[x] != 255 && part_indicator(image, p.x, p.y) < 0.5f)  // outside, or at the outline
+      return crossing_between(image, origin, direction, static_cast<float>(k - 1) * step, t);
   }
 }
 
@@ -90,11 +131,27 @@ bool normal_near(const ImageView& image, Point2f point, Point2f towards, Point2f
 }  // namespace
 
 float part_indicator(const ImageView& image, float x, float y) {
-  const float fx = std::floor(x), fy = std::floor(y);
-  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
-  const float ax = x - fx, ay = y - fy;
-  const float top = (1 - ax) * inside(image, x0, y0) + ax * inside(image, x0 + 1, y0);
-  const float bottom = (1 - ax) * inside(image, x0, y0 + 1) + ax * inside(image, x0 + 1, y0 + 1);
+  // floor() by conversion: the points read here are within a few pixels of the frame.
+  int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+  if (static_cast<float>(x0) > x) --x0;
+  if (static_cast<float>(y0) > y) --y0;
+  const float ax = x - static_cast<float>(x0), ay = y - static_cast<float>(y0);
+  float corner[4];  // (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1)
+  if (x0 >= 0 && y0 >= 0 && x0 + 1 < image.width && y0 + 1 < image.height) {
+    const std::uint8_t* top_row = image.row(y0) + x0;
+    const std::uint8_t* bottom_row = top_row + image.stride;
+    corner[0] = top_row[0] != 0;
+    corner[1] = top_row[1] != 0;
+    corner[2] = bottom_row[0] != 0;
+    corner[3] = bottom_row[1] != 0;
+  } else {
+    corner[0] = inside(image, x0, y0);
+    corner[1] = inside(image, x0 + 1, y0);
+    corner[2] = inside(image, x0, y0 + 1);
+    corner[3] = inside(image, x0 + 1, y0 + 1);
+  }
+  const float top = (1 - ax) * corner[0] + ax * corner[1];
+  const float bottom = (1 - ax) * corner[2] + ax * corner[3];
   return (1 - ay) * top + ay * bottom;
 }
 
@@ -133,9 +190,11 @@ bool inward_normal_at(const ImageView& image, int x, int y, Point2f& normal) {
 }
 
 ContactSearch march_to_opposite(const ImageView& image, Point2f p1, Point2f direction,
-                                float max_opening_px, ContactPair& out) {
+                                float max_opening_px, ContactPair& out,
+                                const InteriorBlocks* interior) {
   const Point2f origin = p1 + 0.01f * direction;
-  const float width = first_exit(image, origin, direction, kMarchStepPx, max_opening_px);
+  const float width =
+      first_exit(image, interior, origin, direction, kMarchStepPx, max_opening_px);
   if (width == kLeftTheFrame) return ContactSearch::NoOpposite;
   if (width < 0.0f) return ContactSearch::TooWide;
   out.p1 = p1;
@@ -149,15 +208,17 @@ ContactSearch march_to_opposite(const ImageView& image, Point2f p1, Point2f dire
 }
 
 ContactSearch find_opposite_contact(const ImageView& image, const BoundaryPixel& start,
-                                    float max_opening_px, ContactPair& out) {
+                                    float max_opening_px, ContactPair& out,
+                                    const InteriorBlocks* interior) {
   Point2f inward;
   if (!inward_normal_at(image, start.x, start.y, inward)) return ContactSearch::NoNormal;
   const Point2f centre{float(start.x), float(start.y)};
   // The contact is where the outline is, not at the pixel centre half a pixel inside it.
-  const float back = first_exit(image, centre, -1.0f * inward, kOutlineStepPx, kOutlineReachPx);
+  const float back =
+      first_exit(image, nullptr, centre, -1.0f * inward, kOutlineStepPx, kOutlineReachPx);
   if (back < 0.0f) return ContactSearch::NoNormal;
   out.normal1 = inward;
-  return march_to_opposite(image, centre - back * inward, inward, max_opening_px, out);
+  return march_to_opposite(image, centre - back * inward, inward, max_opening_px, out, interior);
 }
 
 }  // namespace quadgrasp

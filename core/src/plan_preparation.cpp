@@ -1,6 +1,7 @@
 #include "plan_preparation.hpp"
 
 #include "quadgrasp/boundary_image.hpp"
+#include "quadgrasp/interior_blocks.hpp"
 #include "quadgrasp/segmentation.hpp"
 
 namespace quadgrasp {
@@ -33,6 +34,7 @@ Status prepare_part(const ImageView& image, const PlannerConfig& config, Workspa
       encode_boundary(workspace.part_mask(), result.part, workspace.part_bits,
                       workspace.boundary_image_for_writing(), workspace.boundary);
   if (!boundary_fits && result.status == Status::Ok) result.status = Status::BoundaryFull;
+  clear_interior_blocks(image.height, workspace.interior_blocks);
   result.part.boundary_px = workspace.boundary.count;
   if (observer) observer->phase_done(PlanPhase::BoundaryImage, 0);
   return result.status;

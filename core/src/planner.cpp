@@ -5,6 +5,7 @@
 
 #include "candidate_evaluation.hpp"
 #include "plan_preparation.hpp"
+#include "quadgrasp/interior_blocks.hpp"
 #include "quadgrasp/quadtree.hpp"
 #include "quadgrasp/search_limits.hpp"
 
@@ -42,6 +43,9 @@ Status plan_one_part(const ImageView& image, const PlannerConfig& config, Worksp
   bool found = false, pool_full = false, budget_spent = false;
   float best_cost = 3.0e38f;
   for (int level = 1; level <= config.max_level && begin < end; ++level) {
+    // Level 1 samples a handful of contacts, and most plans end there: the interior is only
+    // worth marking for the deeper levels.
+    if (level == 2) mark_interior_blocks(ws.boundary_image(), result.part, ws.interior_blocks);
     if (level > 1) {
       pool_full = !quadtree_expand(ws.windows, ws.boundary, begin, end);
       begin = end;

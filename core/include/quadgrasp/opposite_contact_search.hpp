@@ -11,6 +11,7 @@
 #include "quadgrasp/boundary_image.hpp"
 #include "quadgrasp/geometry.hpp"
 #include "quadgrasp/image_view.hpp"
+#include "quadgrasp/interior_blocks.hpp"
 
 namespace quadgrasp {
 
@@ -45,13 +46,16 @@ float segment_inside_fraction(const ImageView& boundary_image, Point2f p1, Point
 // line, the part's side gives the sense. False when both or neither side is part.
 bool inward_normal_at(const ImageView& boundary_image, int x, int y, Point2f& normal);
 
-// The first contact's inward normal is the axis.
+// The first contact's inward normal is the axis. `interior`, when given, must be marked on
+// this boundary image; it only saves time, the answer is the same without it.
 ContactSearch find_opposite_contact(const ImageView& boundary_image, const BoundaryPixel& start,
-                                    float max_opening_px, ContactPair& out);
+                                    float max_opening_px, ContactPair& out,
+                                    const InteriorBlocks* interior = nullptr);
 
 // From an outline point p1 along any inward `direction` (a tilted axis) to the first exit.
 // out.normal1 is left as it is.
 ContactSearch march_to_opposite(const ImageView& boundary_image, Point2f p1, Point2f direction,
-                                float max_opening_px, ContactPair& out);
+                                float max_opening_px, ContactPair& out,
+                                const InteriorBlocks* interior = nullptr);
 
 }  // namespace quadgrasp

@@ -8,6 +8,7 @@
 #include "quadgrasp/boundary_image.hpp"
 #include "quadgrasp/config.hpp"
 #include "quadgrasp/image_view.hpp"
+#include "quadgrasp/interior_blocks.hpp"
 #include "quadgrasp/opposite_contact_search.hpp"
 #include "quadgrasp/quadtree.hpp"
 #include "quadgrasp/segmentation.hpp"
@@ -32,6 +33,7 @@ struct Workspace {
     SegmentationBuffers segmentation;
   };
   PartBits part_bits;
+  InteriorBlocks interior_blocks;  // of the boundary image
   BoundaryList boundary;
   NodePool windows;
   Candidate candidates[kMaxCandidatesPerLevel];
