@@ -1,0 +1,108 @@
+// The march's jumps through interior blocks must change its time and nothing else: every
+// contact found with the blocks is bit for bit the one found by reading every step.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "planning_fixture.hpp"
+#include "quadgrasp/interior_blocks.hpp"
+#include "quadgrasp/opposite_contact_search.hpp"
+#include "test_pgm.hpp"
+
+using namespace quadgrasp;
+using namespace quadgrasp::test;
+
+namespace {
+
+const char* const kImages[] = {"hammer-11", "horseshoe-11", "airplane-01", "car-01",
+                               "human-10",  "coin-07",      "pcd0118"};
+
+Canvas silhouette(const char* name) {
+  return read_test_pgm(std::string(QUADGRASP_TEST_DATA) + "/silhouettes/" + name + ".pgm");
+}
+
+// The workspace left by a plan of the image, with its interior marked.
+Workspace& prepared(const Canvas& image) {
+  const PlanResult planned = plan_on(image);
+  Workspace& ws = shared_workspace();
+  mark_interior_blocks(ws.boundary_image(), planned.part, ws.interior_blocks);
+  return ws;
+}
+
+bool same_bits(const ContactPair& a, const ContactPair& b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// Depth by its definition: the chessboard distance, in blocks, to the nearest block that is not
+// wholly 255 (blocks past the frame count as such), capped at kMaxDepth.
+int depth_by_definition(const ImageView& image, int bx, int by) {
+  constexpr int kSide = InteriorBlocks::kSide;
+  const auto interior = [&](int x0, int y0) {
+    if (x0 < 0 || y0 < 0 || x0 + kSide > image.width || y0 + kSide > image.height) return false;
+    for (int y = y0; y < y0 + kSide; ++y)
+      for (int x = x0; x < x0 + kSide; ++x)
+        if (image.at(x, y) != 255) return false;
+    return true;
+  };
+  for (int d = 0; d < InteriorBlocks::kMaxDepth; ++d)
+    for (int dy = -d; dy <= d; ++dy)
+      for (int dx = -d; dx <= d; ++dx)
+        if (!interior((bx + dx) * kSide, (by + dy) * kSide)) return d;
+  return InteriorBlocks::kMaxDepth;
+}
+
+}  // namespace
+
+TEST_CASE("interior block depths are the chessboard distance to the nearest block with a non-255 pixel") {
+  int deep = 0;
+  for (const char* name : kImages) {
+    const Canvas image = silhouette(name);
+    const Workspace& ws = prepared(image);
+    const ImageView encoded = ws.boundary_image();
+    for (int by = 0; by * InteriorBlocks::kSide < encoded.height; ++by)
+      for (int bx = 0; bx * InteriorBlocks::kSide < encoded.width; ++bx) {
+        const int depth = ws.interior_blocks.depth(bx * InteriorBlocks::kSide,
+                                                   by * InteriorBlocks::kSide);
+        INFO(name << " block " << bx << "," << by);
+        REQUIRE(depth == depth_by_definition(encoded, bx, by));
+        deep += depth > 1;
+      }
+  }
+  CHECK(deep > 100);  // the images have interiors worth jumping through
+}
+
+TEST_CASE("the march with interior blocks finds bit for bit the contacts of the march without") {
+  // A wide opening so that the marches cross whole parts, and tilted directions besides the
+  // normals, as the bisector tilt marches.
+  const float opening = 600.0f;
+  long compared = 0;
+  for (const char* name : kImages) {
+    const Canvas image = silhouette(name);
+    const Workspace& ws = prepared(image);
+    const ImageView encoded = ws.boundary_image();
+    for (std::uint32_t i = 0; i < ws.boundary.count; ++i) {
+      const BoundaryPixel& pixel = ws.boundary.pixels[i];
+      ContactPair plain{}, jumping{};
+      const ContactSearch a = find_opposite_contact(encoded, pixel, opening, plain);
+      const ContactSearch b =
+          find_opposite_contact(encoded, pixel, opening, jumping, &ws.interior_blocks);
+      INFO(name << " boundary pixel " << pixel.x << "," << pixel.y);
+      REQUIRE(a == b);
+      REQUIRE(same_bits(plain, jumping));
+      if (a != ContactSearch::Found && a != ContactSearch::TooWide) continue;
+      for (int turn = -3; turn <= 3; ++turn) {
+        const float angle = std::atan2(plain.normal1.y, plain.normal1.x) + 0.21f * float(turn);
+        const Point2f direction{std::cos(angle), std::sin(angle)};
+        ContactPair plain_tilt = plain, jumping_tilt = plain;
+        const ContactSearch c = march_to_opposite(encoded, plain.p1, direction, opening, plain_tilt);
+        const ContactSearch d = march_to_opposite(encoded, plain.p1, direction, opening,
+                                                  jumping_tilt, &ws.interior_blocks);
+        REQUIRE(c == d);
+        REQUIRE(same_bits(plain_tilt, jumping_tilt));
+        ++compared;
+      }
+    }
+  }
+  CHECK(compared > 10000);
+}
