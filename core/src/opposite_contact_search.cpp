@@ -89,30 +89,48 @@ class InteriorCrossing {
   float inverse_step_;
 };
 
+// The first step k, at most `cap`, whose distance k * step passes `limit` (strictly when
+// `strictly`), by the very comparison a step-by-step loop would make.
+int first_step_past(float limit, float step, bool strictly, int cap) {
+  const auto past = [&](int k) {
+    const float t = static_cast<float>(k) * step;
+    return strictly ? t > limit : t >= limit;
+  };
+  const float estimate = limit / step;
+  int k = !(estimate > 1.0f) ? 1 : estimate >= static_cast<float>(cap) ? cap : int(estimate);
+  while (k > 1 && past(k - 1)) --k;
+  while (k < cap && !past(k)) ++k;
+  return k;
+}
+
 // Distance from `origin` (inside) along the ray to the first point where the part ends. The
 // march reads one pixel per step; only the crossing itself is refined bilinearly. Step k is at
 // origin + (k * step) * direction, computed afresh, so that skipping the steps through the
 // interior changes nothing but the time. This loop is the planner's hot path.
 float first_exit(const ImageView& image, const InteriorBlocks* interior, Point2f origin,
                  Point2f direction, float step, float reach) {
-  const float frame_reach = reach_in_frame(image, origin, direction) - 0.01f;
+  constexpr int kNoCap = 1 << 30;  // the frame is crossed in far fewer steps
+  const int out_of_frame =
+      first_step_past(reach_in_frame(image, origin, direction) - 0.01f, step, false, kNoCap);
+  // Capped just past the frame: an opening wider than the frame leaves the frame first.
+  const int beyond_reach = first_step_past(reach + step, step, true, out_of_frame + 1);
+  const int last = (beyond_reach < out_of_frame ? beyond_reach : out_of_frame) - 1;
   const InteriorCrossing crossing(origin, direction, step);
-  for (int k = 1;; ++k) {
+  for (int k = 1; k <= last; ++k) {
     const float t = static_cast<float>(k) * step;
-    if (t > reach + step) return kNotWithinReach;
-    if (t >= frame_reach) return kLeftTheFrame;
     const Point2f p = origin + t * direction;
     // p lies in [-0.5, size - 0.5), so truncation after +0.5 is the nearest pixel.
     const int x = static_cast<int>(p.x + 0.5f), y = static_cast<int>(p.y + 0.5f);
-    // A jump makes the next step wait for this one, so only a deep block is worth one.
-    const int depth = interior ? interior->depth(x, y) : 0;
-    if (depth > 1) {
-      k = crossing.last_step_inside(x, y, depth, k);
+    if (image.row(y)[x] == 255) {
+      // A jump makes the next step wait for this one, so only a deep block is worth one.
+      const int depth = interior ? interior->depth(x, y) : 0;
+      if (depth > 1) k = crossing.last_step_inside(x, y, depth, k);
       continue;
     }
-    if (image.row(y)[x] != 255 && part_indicator(image, p.x, p.y) < 0.5f)  // outside, or at the outline
+    if (part_indicator(image, p.x, p.y) < 0.5f)  // outside, or at the outline
       return crossing_between(image, origin, direction, static_cast<float>(k - 1) * step, t);
   }
+  return beyond_reach <= out_of_frame ? kNotWithinReach : kLeftTheFrame;
 }
 
 // The boundary pixel that carries the normal of an outline point reached along `towards`
