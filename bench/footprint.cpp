@@ -36,6 +36,7 @@ QuadgraspFootprint make_footprint() {
   add("part runs", sizeof(quadgrasp::SegmentationBuffers::filled), 1);
   add("component areas", sizeof(quadgrasp::SegmentationBuffers::component_area), 1);
   add("part bits", sizeof(Workspace::part_bits), 0);
+  add("interior blocks", sizeof(Workspace::interior_blocks), 0);
   add("boundary list", sizeof(Workspace::boundary), 0);
   add("node pool", sizeof(Workspace::windows), 0);
   add("candidates", sizeof(Workspace::candidates), 0);

@@ -9,7 +9,7 @@
 extern "C" {
 #endif
 
-#define QUADGRASP_FOOTPRINT_MEMBERS 10
+#define QUADGRASP_FOOTPRINT_MEMBERS 11
 
 struct QuadgraspFootprint {
   int max_width;
