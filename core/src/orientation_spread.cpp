@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "quadgrasp/deterministic_math.hpp"
 
@@ -43,20 +44,43 @@ float axial_deviation(const BoundaryPixel* pixels, std::uint32_t count) {
   return deviation_of_sums(sum_cos, sum_sin, count);
 }
 
+namespace {
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "byte k of a loaded word is bits 8k..8k+7");
+
+// The high bit of each byte of `word` that is neither 0 (outside) nor 255 (interior): the
+// boundary pixels among eight. Exact per byte: no carry crosses from one byte to the next.
+std::uint64_t boundary_bytes(std::uint64_t word) {
+  constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7Full, kHigh = 0x8080808080808080ull;
+  const auto nonzero = [](std::uint64_t v) { return ((v & kLow7) + kLow7) | v; };
+  return nonzero(word) & nonzero(~word) & kHigh;
+}
+
+}  // namespace
+
+// The window's boundary pixels in row order, left to right, as a byte loop would visit them
+// (the sums, and so the spread, are the same to the bit), eight pixels a test.
 float local_orientation_spread(const ImageView& boundary_image, int cx, int cy, int radius) {
   float sum_cos = 0, sum_sin = 0;
   std::uint32_t count = 0;
+  const auto add = [&](std::uint8_t grey) {
+    sum_cos += kDoubled.cos2[grey];
+    sum_sin += kDoubled.sin2[grey];
+    ++count;
+  };
   const int y0 = std::max(cy - radius, 0), y1 = std::min(cy + radius, boundary_image.height - 1);
   const int x0 = std::max(cx - radius, 0), x1 = std::min(cx + radius, boundary_image.width - 1);
   for (int y = y0; y <= y1; ++y) {
     const std::uint8_t* row = boundary_image.row(y);
-    for (int x = x0; x <= x1; ++x) {
-      const std::uint8_t grey = row[x];
-      if (grey == 0 || grey == 255) continue;
-      sum_cos += kDoubled.cos2[grey];
-      sum_sin += kDoubled.sin2[grey];
-      ++count;
+    int x = x0;
+    for (; x + 8 <= x1 + 1; x += 8) {
+      std::uint64_t eight;
+      std::memcpy(&eight, row + x, sizeof eight);
+      for (std::uint64_t found = boundary_bytes(eight); found; found &= found - 1)
+        add(row[x + __builtin_ctzll(found) / 8]);
     }
+    for (; x <= x1; ++x)
+      if (row[x] != 0 && row[x] != 255) add(row[x]);
   }
   return deviation_of_sums(sum_cos, sum_sin, count);
 }
