@@ -1,6 +1,7 @@
 #include "quadgrasp/finger_collision.hpp"
 
 #include <cmath>
+#include <cstring>
 
 #include "quadgrasp/search_limits.hpp"
 #include "quadgrasp/segmentation.hpp"
@@ -29,8 +30,16 @@ void narrow_to_slab(const Slab& slab, float y, float& x_low, float& x_high) {
     a = b;
     b = swap;
   }
-  x_low = std::fmax(x_low, a);
-  x_high = std::fmin(x_high, b);
+  // Not fmax/fmin: without -ffast-math they are library calls, and nothing here is NaN.
+  if (a > x_low) x_low = a;
+  if (b < x_high) x_high = b;
+}
+
+// The high bit of each byte of `word` that is not 0: exact per byte, no carry between bytes.
+std::uint64_t nonzero_bytes(std::uint64_t word) {
+  static_assert(kMaskBackground == 0, "a finger hits every mask byte that is not 0");
+  constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7Full, kHigh = 0x8080808080808080ull;
+  return (((word & kLow7) + kLow7) | word) & kHigh;
 }
 
 int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
@@ -39,7 +48,13 @@ int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
   if (x0 < 0) hits += -x0, x0 = 0;
   if (x1 >= mask.width) hits += x1 - mask.width + 1, x1 = mask.width - 1;
   const std::uint8_t* row = mask.row(y);
-  for (int x = x0; x <= x1; ++x) hits += row[x] != kMaskBackground;
+  int x = x0;
+  for (; x + 8 <= x1 + 1; x += 8) {
+    std::uint64_t eight;
+    std::memcpy(&eight, row + x, sizeof eight);
+    hits += __builtin_popcountll(nonzero_bytes(eight));
+  }
+  for (; x <= x1; ++x) hits += row[x] != kMaskBackground;
   return hits;
 }
 
