@@ -52,7 +52,8 @@ int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
   for (; x + 8 <= x1 + 1; x += 8) {
     std::uint64_t eight;
     std::memcpy(&eight, row + x, sizeof eight);
-    hits += __builtin_popcountll(nonzero_bytes(eight));
+    // The eight 0/1 bytes summed by one multiply (popcount is a library call on baseline x86-64).
+    hits += static_cast<int>(((nonzero_bytes(eight) >> 7) * 0x0101010101010101ull) >> 56);
   }
   for (; x <= x1; ++x) hits += row[x] != kMaskBackground;
   return hits;
