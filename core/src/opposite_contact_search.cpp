@@ -122,9 +122,8 @@ float first_exit(const ImageView& image, const InteriorBlocks* interior, Point2f
     // p lies in [-0.5, size - 0.5), so truncation after +0.5 is the nearest pixel.
     const int x = static_cast<int>(p.x + 0.5f), y = static_cast<int>(p.y + 0.5f);
     if (image.row(y)[x] == 255) {
-      // A jump makes the next step wait for this one, so only a deep block is worth one.
       const int depth = interior ? interior->depth(x, y) : 0;
-      if (depth > 1) k = crossing.last_step_inside(x, y, depth, k);
+      if (depth > 0) k = crossing.last_step_inside(x, y, depth, k);
       continue;
     }
     if (part_indicator(image, p.x, p.y) < 0.5f)  // outside, or at the outline
