@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "planning_fixture.hpp"
+#include "workspace_comparison.hpp"
 
 using namespace quadgrasp;
 using namespace quadgrasp::test;
@@ -25,6 +26,34 @@ Canvas two_bars() {
   canvas.fill_rectangle(160, 240, 90, 50, 0);
   canvas.fill_rectangle(480, 240, 60, 40, 0);
   return canvas;
+}
+
+// Two squares, both wider than the opening every way: neither has a grasp.
+Canvas two_wide_squares() {
+  Canvas canvas(640, 480);
+  canvas.fill_rectangle(170, 240, 240, 240, 0);
+  canvas.fill_rectangle(480, 240, 200, 200, 0);
+  return canvas;
+}
+
+// Counts the phases a plan reports, to tell how much work it did.
+class PhaseCounter : public PlanObserver {
+ public:
+  void phase_done(PlanPhase phase, int) override {
+    if (phase == PlanPhase::Segmentation) ++segmentations;
+    if (phase == PlanPhase::Level) ++levels;
+  }
+  int segmentations = 0;
+  int levels = 0;
+};
+
+PlanResult plan_rank_alone(const Canvas& canvas, int rank, Workspace& workspace) {
+  PlannerConfig alone;
+  alone.part_fallbacks = 0;
+  alone.segmentation.part.rank = rank;
+  PlanResult result;
+  plan(canvas.view(), alone, workspace, result);
+  return result;
 }
 
 bool centroid_near(const PlanResult& r, float x, float y) {
@@ -52,14 +81,37 @@ TEST_CASE("Part choice: without fall-backs the largest part's NoGrasp stands") {
 }
 
 TEST_CASE("Part choice: when no part has a grasp the result describes the first choice") {
-  Canvas canvas(640, 480);
-  canvas.fill_rectangle(170, 240, 240, 240, 0);
-  canvas.fill_rectangle(480, 240, 200, 200, 0);
-  const PlanResult r = plan_on(canvas);
+  const PlanResult r = plan_on(two_wide_squares());
   CHECK(r.status == Status::NoGrasp);
   CHECK(r.part.rank == 0);
   CHECK(r.part.parts_in_order == 2);
   CHECK(centroid_near(r, 170, 240));
+}
+
+TEST_CASE("Part choice: when no part has a grasp the first choice is searched once, not twice") {
+  const Canvas canvas = two_wide_squares();
+  const PlanResult first = plan_rank_alone(canvas, 0, shared_workspace());
+  const PlanResult second = plan_rank_alone(canvas, 1, shared_workspace());
+  REQUIRE(first.status == Status::NoGrasp);
+  REQUIRE(second.status == Status::NoGrasp);
+  PhaseCounter counted;
+  PlanResult r;
+  plan(canvas.view(), PlannerConfig{}, shared_workspace(), r, &counted);
+  CHECK(r.status == Status::NoGrasp);
+  // Each part's levels once; the first choice's workspace is restored by its preparation alone.
+  CHECK(counted.levels == first.level + second.level);
+  CHECK(counted.segmentations == 3);
+}
+
+TEST_CASE("Part choice: after a hand-over without a grasp, result and workspace are the first "
+          "choice's as if it had been planned alone") {
+  const Canvas canvas = two_wide_squares();
+  const PlanResult alone = plan_rank_alone(canvas, 0, reference_workspace());
+  PlanResult r;
+  plan(canvas.view(), PlannerConfig{}, shared_workspace(), r);
+  REQUIRE(r.status == Status::NoGrasp);
+  CHECK(result_difference(r, alone) == "");
+  CHECK(workspace_difference(shared_workspace(), reference_workspace()) == "");
 }
 
 TEST_CASE("Part choice: largest by default, nearest to a point on request") {

@@ -4,6 +4,7 @@
 
 #include "planning_fixture.hpp"
 #include "quadgrasp/scene_plan.hpp"
+#include "workspace_comparison.hpp"
 
 using namespace quadgrasp;
 using namespace quadgrasp::test;
@@ -15,17 +16,34 @@ ScenePlan& shared_scene() {
   return scene;
 }
 
+// A square without a grasp (wider than the opening), two graspable bars, a clipped square.
+Canvas square_two_bars_and_clipped() {
+  Canvas canvas(640, 480);
+  canvas.fill_rectangle(170, 240, 240, 240, 0);
+  canvas.fill_rectangle(450, 120, 90, 50, 0);
+  canvas.fill_rectangle(450, 360, 60, 40, 0);
+  canvas.fill_rectangle(630, 240, 40, 40, 0);  // touches the right border
+  return canvas;
+}
+
+// plan_every_part()'s chosen result and workspace against plan()'s on the same frame.
+void check_chosen_is_plans(const Canvas& canvas, Status expected) {
+  PlanResult planned;
+  plan(canvas.view(), PlannerConfig{}, reference_workspace(), planned);
+  REQUIRE(planned.status == expected);
+  PlanResult chosen;
+  plan_every_part(canvas.view(), PlannerConfig{}, shared_workspace(), shared_scene(), chosen);
+  CHECK(result_difference(chosen, planned) == "");
+  CHECK(workspace_difference(shared_workspace(), reference_workspace()) == "");
+}
+
 }  // namespace
 
 TEST_CASE("Scene: every part is planned in order, clipped ones listed after") {
-  Canvas canvas(640, 480);
-  canvas.fill_rectangle(170, 240, 240, 240, 0);  // no grasp: wider than the opening
-  canvas.fill_rectangle(450, 120, 90, 50, 0);
-  canvas.fill_rectangle(450, 360, 60, 40, 0);
-  canvas.fill_rectangle(630, 240, 40, 40, 0);    // touches the right border
+  const Canvas canvas = square_two_bars_and_clipped();
   ScenePlan& scene = shared_scene();
-  PlanResult last;
-  REQUIRE(plan_every_part(canvas.view(), PlannerConfig{}, shared_workspace(), scene, last) ==
+  PlanResult chosen;
+  REQUIRE(plan_every_part(canvas.view(), PlannerConfig{}, shared_workspace(), scene, chosen) ==
           Status::Ok);
   REQUIRE(scene.count == 4);
   CHECK(scene.parts[0].status == Status::NoGrasp);
@@ -44,6 +62,18 @@ TEST_CASE("Scene: every part is planned in order, clipped ones listed after") {
   }
 }
 
+TEST_CASE("Scene: the chosen result is plan()'s, hand-over included, and the workspace holds it") {
+  check_chosen_is_plans(square_two_bars_and_clipped(), Status::Ok);  // handed over to rank 1
+  Canvas two_bars(640, 480);
+  two_bars.fill_rectangle(160, 240, 90, 50, 0);
+  two_bars.fill_rectangle(480, 240, 60, 40, 0);
+  check_chosen_is_plans(two_bars, Status::Ok);  // the first choice has a grasp
+  Canvas two_squares(640, 480);
+  two_squares.fill_rectangle(170, 240, 240, 240, 0);
+  two_squares.fill_rectangle(480, 240, 200, 200, 0);
+  check_chosen_is_plans(two_squares, Status::NoGrasp);  // none has: the first choice
+}
+
 TEST_CASE("Scene: more parts than the capacity is PartsFull, the first ones planned") {
   Canvas canvas(640, 480);
   int drawn = 0;
@@ -53,8 +83,8 @@ TEST_CASE("Scene: more parts than the capacity is PartsFull, the first ones plan
                             16.0f + row, 0);
   REQUIRE(drawn > kMaxParts);
   ScenePlan& scene = shared_scene();
-  PlanResult last;
-  CHECK(plan_every_part(canvas.view(), PlannerConfig{}, shared_workspace(), scene, last) ==
+  PlanResult chosen;
+  CHECK(plan_every_part(canvas.view(), PlannerConfig{}, shared_workspace(), scene, chosen) ==
         Status::PartsFull);
   CHECK(scene.count == kMaxParts);
   for (int i = 1; i < scene.count; ++i)
@@ -64,8 +94,8 @@ TEST_CASE("Scene: more parts than the capacity is PartsFull, the first ones plan
 TEST_CASE("Scene: a frame without a part lists none and says why") {
   Canvas canvas(64, 48);
   ScenePlan& scene = shared_scene();
-  PlanResult last;
-  CHECK(plan_every_part(canvas.view(), PlannerConfig{}, shared_workspace(), scene, last) ==
+  PlanResult chosen;
+  CHECK(plan_every_part(canvas.view(), PlannerConfig{}, shared_workspace(), scene, chosen) ==
         Status::NoPart);
   CHECK(scene.count == 0);
 }
