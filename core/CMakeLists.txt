@@ -18,6 +18,7 @@ set(QUADGRASP_CORE_SOURCES
   src/candidate_store.cpp
   src/candidate_evaluation.cpp
   src/planner.cpp
+  src/workspace_restore.cpp
   src/scene_plan.cpp
   src/exhaustive_planner.cpp
 )

@@ -50,10 +50,12 @@ bool FramePlanner::plan_next(hal::Camera& camera, const std::string& path_for_er
   if (settings.exhaustive) {
     plan_exhaustive(frame_, config, *workspace_, planned_);
   } else {
-    // Every part first, so that the workspace is left holding the chosen part's plan.
+    // --part all: every part, and among them the plan plan() would choose, in one pass.
     record.every_part = settings.every_part;
-    if (settings.every_part) plan_every_part(frame_, config, *workspace_, planned_scene_, planned_);
-    plan(frame_, config, *workspace_, planned_);
+    if (settings.every_part)
+      plan_every_part(frame_, config, *workspace_, planned_scene_, planned_);
+    else
+      plan(frame_, config, *workspace_, planned_);
   }
   const auto stop = std::chrono::steady_clock::now();
   record.time_us = std::chrono::duration<double, std::micro>(stop - start).count();

@@ -4,9 +4,11 @@
 #include "quadgrasp/planner.hpp"
 
 #include "candidate_evaluation.hpp"
+#include "part_handover.hpp"
 #include "plan_preparation.hpp"
 #include "quadgrasp/quadtree.hpp"
 #include "quadgrasp/search_limits.hpp"
+#include "workspace_restore.hpp"
 
 namespace quadgrasp {
 namespace {
@@ -69,21 +71,25 @@ Status plan_one_part(const ImageView& image, const PlannerConfig& config, Worksp
 
 }  // namespace
 
-// A part without a grasp hands over to the next in order; when none of them has one, the plan
-// of the first choice is the answer, so a NoGrasp always describes the part the user chose.
+// A part without a grasp hands over to the next in order; when none of them has one, the first
+// choice's result is the answer, so a NoGrasp always describes the part the user chose. It is
+// kept, not planned again: only its workspace is restored, without a second search.
 Status plan(const ImageView& image, const PlannerConfig& config, Workspace& ws,
             PlanResult& result, PlanObserver* observer) {
+  const int first_choice = config.segmentation.part.rank;
+  plan_one_part(image, config, ws, result, observer);
+  if (!hands_over(result, first_choice, config)) return result.status;
+  const PlanResult first = result;
   PlannerConfig next = config;
-  PartSelection& selection = next.segmentation.part;
-  plan_one_part(image, next, ws, result, observer);
-  while (result.status == Status::NoGrasp &&
-         selection.rank - config.segmentation.part.rank < config.part_fallbacks &&
-         selection.rank + 1 < result.part.parts_in_order) {
-    ++selection.rank;
+  int& rank = next.segmentation.part.rank;
+  while (hands_over(result, rank, config)) {
+    ++rank;
     plan_one_part(image, next, ws, result, observer);
   }
-  if (result.status == Status::NoGrasp && selection.rank != config.segmentation.part.rank)
-    plan_one_part(image, config, ws, result, observer);
+  if (result.status == Status::NoGrasp) {
+    restore_workspace(image, config, first, ws, result, observer);
+    result = first;
+  }
   return result.status;
 }
 

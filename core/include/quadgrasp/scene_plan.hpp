@@ -25,9 +25,11 @@ struct ScenePlan {
 };
 
 // Plans every part of the frame, first choice first: wholly visible parts in region order,
-// then clipped ones (listed, not planned). Each part is planned alone, without hand-over. The
-// workspace holds the last part's plan afterwards; `scratch` is the last part's full result.
+// then clipped ones (listed, not planned). Each part is planned alone, without hand-over.
+// `chosen` is the full result plan() returns on the same frame and config (hand-over included,
+// bit for bit), and the workspace describes that plan afterwards, as plan() would leave it;
+// it is picked from the parts' plans and its workspace restored, never searched twice.
 Status plan_every_part(const ImageView& image, const PlannerConfig& config, Workspace& workspace,
-                       ScenePlan& scene, PlanResult& scratch);
+                       ScenePlan& scene, PlanResult& chosen);
 
 }  // namespace quadgrasp
