@@ -151,6 +151,34 @@ TEST_CASE("option --part all on the coins photo: every coin wholly in view gets 
   CHECK(text.out.find("  #23 ") != std::string::npos);
 }
 
+TEST_CASE("option --part all answers the chosen part as plan does, hand-over and encoded image "
+          "included", "[cli][part]") {
+  ScratchDir dir;
+  const std::string square_bar = square_and_bar(dir);
+  const std::string two_squares =
+      scene(dir, "two_squares.pgm", {{10, 10, 190, 190}, {200, 15, 310, 185}});
+  for (const std::string& image : {square_bar, two_squares}) {
+    INFO(image);
+    const CliRun alone = run_cli({"plan", image, "--json", "--encoded", dir.file("alone.pgm")}, dir);
+    const CliRun every = run_cli(
+        {"plan", image, "--json", "--part", "all", "--encoded", dir.file("every.pgm")}, dir);
+    REQUIRE(alone.status == every.status);
+    const Json a = parse_json(alone.out), e = parse_json(every.out);
+    CHECK(a["status"].text == e["status"].text);
+    CHECK(a["part"]["rank"].number == e["part"]["rank"].number);
+    CHECK(a["part"]["area_px"].number == e["part"]["area_px"].number);
+    CHECK(a["level"].number == e["level"].number);
+    CHECK(a["candidates"].number == e["candidates"].number);
+    if (a["status"].text == "ok") {
+      CHECK(a["grasp"]["p1"].items[0].number == e["grasp"]["p1"].items[0].number);
+      CHECK(a["grasp"]["p2"].items[1].number == e["grasp"]["p2"].items[1].number);
+      CHECK(a["grasp"]["cost"].number == e["grasp"]["cost"].number);
+    }
+    // The workspace after --part all is the chosen part's, as after plan alone.
+    CHECK(read_bytes(dir.file("alone.pgm")) == read_bytes(dir.file("every.pgm")));
+  }
+}
+
 namespace {
 
 // Pixels of a binary PPM (P6, maxval 255) where green clearly dominates: the finger pads.
