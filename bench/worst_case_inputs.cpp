@@ -56,10 +56,32 @@ GreyFrame noise(int w, int h) {
   return f;
 }
 
-// A spine with 3 px teeth 3 px apart: hundreds of thin, parallel-sided candidates that the
-// fingers cannot reach without landing on the neighbouring teeth.
+// Teeth 3 px wide and 3 px apart on a spine: every midline crosses dozens of them, each crossing
+// a first contact whose ray across its tooth is parallel and cheap enough, and whose fingers
+// land on the neighbouring teeth, so every level stores and collision-checks a full level of
+// candidates. Tooth and spine together are longer than the opening and the comb is wider, so
+// no grasp is left. 48 teeth of 140 px: about 14,000 boundary pixels and 50 runs a row, within
+// the default capacities at 640x480 (15,680 boundary pixels, 12,800 runs), so the search, not a
+// capacity, ends the plan; smaller frames get fewer, shorter teeth.
 GreyFrame comb(int w, int h) {
   GreyFrame f("comb", w, h, 0);
+  constexpr int kPitch = 6, kTooth = 3, kSpine = 20;
+  const int teeth = std::min(48, (w - w / 4) / kPitch);
+  const int tooth_length = std::min(140, h / 2);
+  const int x0 = (w - (teeth * kPitch - (kPitch - kTooth))) / 2;
+  const int tips = (h - tooth_length - kSpine) / 2, spine_top = tips + tooth_length;
+  fill_rect(f, x0, spine_top, x0 + teeth * kPitch - (kPitch - kTooth), spine_top + kSpine);
+  for (int t = 0; t < teeth; ++t)
+    fill_rect(f, x0 + t * kPitch, tips, x0 + t * kPitch + kTooth, spine_top);
+  return f;
+}
+
+// The same teeth across three quarters of the frame and two thirds of its height: more runs
+// than a 640x480 capacity holds (about 160 a row) and more boundary than a 1024x1024 one
+// (about 39,000 pixels), so it checks that a capacity stops the plan early and cheaply, in
+// segmentation or in the boundary image, not that the search is bounded.
+GreyFrame dense_comb(int w, int h) {
+  GreyFrame f("dense-comb", w, h, 0);
   const int x0 = w / 8, x1 = w - w / 8, spine_top = h / 2 + h / 6;
   fill_rect(f, x0, spine_top, x1, spine_top + 20);
   for (int x = x0; x + 3 <= x1; x += 6) fill_rect(f, x, h / 6, x + 3, spine_top);
@@ -111,6 +133,7 @@ std::vector<WorstCaseInput> generated_worst_cases(int w, int h) {
       {checkerboard(w, h), "most runs per row (segmentation), holes filled"},
       {noise(w, h), "random texture: longest ragged boundary"},
       {comb(w, h), "thin teeth: many candidates, fingers collide"},
+      {dense_comb(w, h), "teeth past the run and boundary capacities"},
       {gear(w, h), "teeth: flanks outside the friction cone"},
       {blobs(w, h), "thousands of components, obstacles all round"},
       {too_wide(w, h), "wider than the opening everywhere: every level, no grasp"},

@@ -37,12 +37,23 @@ long part_pixels(const GreyFrame& f) {
   return std::count_if(f.pixels.begin(), f.pixels.end(), [](std::uint8_t p) { return p > 127; });
 }
 
+// Maximal runs of part (`part` true) or background pixels, summed over the rows.
+long runs_of(const GreyFrame& f, bool part) {
+  long runs = 0;
+  for (int y = 0; y < f.height; ++y)
+    for (int x = 0; x < f.width; ++x) {
+      const bool here = f.at(x, y) > 127;
+      if (here == part && (x == 0 || (f.at(x - 1, y) > 127) != part)) ++runs;
+    }
+  return runs;
+}
+
 }  // namespace
 
 TEST_CASE("worst-case inputs have the asked size and the same pixels every time") {
   const auto first = generated_worst_cases(320, 240);
   const auto second = generated_worst_cases(320, 240);
-  REQUIRE(first.size() == 9);
+  REQUIRE(first.size() == 10);
   for (std::size_t i = 0; i < first.size(); ++i) {
     CHECK(first[i].frame.width == 320);
     CHECK(first[i].frame.height == 240);
@@ -76,16 +87,34 @@ TEST_CASE("the checkerboard has more runs than the run capacity: refused, never 
   CHECK(r.part.area_px == 0);
 }
 
-TEST_CASE("the blobs are thousands of components, the comb is refused, the gear gives no grasp") {
+TEST_CASE("the blobs are thousands of components, the dense comb is refused, the gear gives no "
+          "grasp") {
   const auto inputs = generated_worst_cases(640, 480);
   CHECK(plan_once(find_input(inputs, "many-blobs").frame).part.parts_in_view > 1000);
-  // A tooth every 6 px is a hundred runs a row and 60,000 boundary pixels: beyond the capacities
-  // of a real scene (which one is met first depends on the frame capacity, config.hpp).
-  const Status comb = plan_once(find_input(inputs, "comb").frame).status;
-  CHECK((comb == Status::RunsFull || comb == Status::BoundaryFull));
+  // A tooth every 6 px over most of the frame is 160 runs a row and 39,000 boundary pixels:
+  // beyond the capacities of a real scene (which one is met first depends on the frame
+  // capacity, config.hpp).
+  const Status dense = plan_once(find_input(inputs, "dense-comb").frame).status;
+  CHECK((dense == Status::RunsFull || dense == Status::BoundaryFull));
   const PlanResult gear = plan_once(find_input(inputs, "gear").frame);
   CHECK(gear.status != Status::Ok);
   CHECK(gear.rejected.outside_cone > 0);
+}
+
+TEST_CASE("the comb fits the default capacities at 640x480 and spends the whole search budget") {
+  const auto inputs = generated_worst_cases(640, 480);
+  const GreyFrame& comb = find_input(inputs, "comb").frame;
+  // The defaults of a 640x480 capacity (config.hpp), whatever this build's capacity is.
+  const long runs_640x480 = 640L * 480 / 24, boundary_640x480 = 14L * (640 + 480);
+  CHECK(runs_of(comb, true) <= runs_640x480);
+  CHECK(runs_of(comb, false) <= runs_640x480);
+  const PlanResult r = plan_once(comb);
+  CHECK(r.part.boundary_px <= boundary_640x480);
+  CHECK(r.part.boundary_px > boundary_640x480 * 3 / 4);
+  CHECK(r.status == Status::BudgetSpent);
+  CHECK(r.candidates == PlannerConfig{}.max_first_contacts);
+  CHECK(r.rejected.collision > 0);  // the cheap candidates reach the fingers, which collide
+  CHECK(r.level >= 3);
 }
 
 TEST_CASE("a silhouette embedded in a larger frame keeps every pixel, centred") {
