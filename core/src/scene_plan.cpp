@@ -33,7 +33,9 @@ class HandoverChoice {
     }
     following_ = hands_over(planned, rank, config_);
   }
-  bool made() const { return rank_ >= 0; }
+  // False when the parts plan() would have tried were not all offered (a first choice or its
+  // hand-over beyond the parts listed).
+  bool settled() const { return rank_ >= 0 && !following_; }
   int rank() const { return rank_; }
 
  private:
@@ -82,9 +84,10 @@ Status plan_every_part(const ImageView& image, const PlannerConfig& config, Work
     alone.segmentation.part.rank = last_rank = kMaxParts;
     const Status beyond = plan(image, alone, workspace, planned);
     if (lists_a_part(beyond) && planned.part.rank == kMaxParts) scene.status = Status::PartsFull;
+    choice.offer(planned, kMaxParts);
   }
-  if (!choice.made()) {
-    plan(image, config, workspace, chosen);  // a first choice beyond the parts listed
+  if (!choice.settled()) {
+    plan(image, config, workspace, chosen);
   } else if (choice.rank() != last_rank) {
     alone.segmentation.part.rank = choice.rank();
     restore_workspace(image, alone, chosen, workspace, planned, nullptr);

@@ -27,12 +27,13 @@ Canvas square_two_bars_and_clipped() {
 }
 
 // plan_every_part()'s chosen result and workspace against plan()'s on the same frame.
-void check_chosen_is_plans(const Canvas& canvas, Status expected) {
+void check_chosen_is_plans(const Canvas& canvas, Status expected,
+                           const PlannerConfig& config = PlannerConfig{}) {
   PlanResult planned;
-  plan(canvas.view(), PlannerConfig{}, reference_workspace(), planned);
+  plan(canvas.view(), config, reference_workspace(), planned);
   REQUIRE(planned.status == expected);
   PlanResult chosen;
-  plan_every_part(canvas.view(), PlannerConfig{}, shared_workspace(), shared_scene(), chosen);
+  plan_every_part(canvas.view(), config, shared_workspace(), shared_scene(), chosen);
   CHECK(result_difference(chosen, planned) == "");
   CHECK(workspace_difference(shared_workspace(), reference_workspace()) == "");
 }
@@ -72,6 +73,21 @@ TEST_CASE("Scene: the chosen result is plan()'s, hand-over included, and the wor
   two_squares.fill_rectangle(170, 240, 240, 240, 0);
   two_squares.fill_rectangle(480, 240, 200, 200, 0);
   check_chosen_is_plans(two_squares, Status::NoGrasp);  // none has: the first choice
+}
+
+TEST_CASE("Scene: with a later first choice, or one beyond the parts, the chosen result is still "
+          "plan()'s") {
+  PlannerConfig config;
+  config.segmentation.part.rank = 2;  // the smaller bar, planned last but one
+  check_chosen_is_plans(square_two_bars_and_clipped(), Status::Ok, config);
+  config.segmentation.part.rank = kMaxParts + 5;  // no such part: plan()'s answer, whatever it is
+  PlanResult planned;
+  plan(square_two_bars_and_clipped().view(), config, reference_workspace(), planned);
+  check_chosen_is_plans(square_two_bars_and_clipped(), planned.status, config);
+  config = PlannerConfig{};
+  config.part_fallbacks = kMaxPartFallbacks + 1;  // refused, as plan() refuses it
+  check_chosen_is_plans(square_two_bars_and_clipped(), Status::InvalidConfig, config);
+  CHECK(shared_scene().count == 0);
 }
 
 TEST_CASE("Scene: more parts than the capacity is PartsFull, the first ones planned") {
