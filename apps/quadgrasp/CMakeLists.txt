@@ -7,6 +7,7 @@ add_library(quadgrasp_plan_settings STATIC
   plan_settings.cpp
   downscale.cpp
   calibration_file.cpp
+  pairs_file.cpp
 )
 target_include_directories(quadgrasp_plan_settings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quadgrasp_plan_settings PUBLIC quadgrasp_calibration quadgrasp_core)

@@ -1,15 +1,14 @@
 // quadgrasp calibrate PAIRS [--model affine|homography] [--out FILE]
 #include <cstdio>
-#include <sstream>
 #include <vector>
 
 #include "arguments.hpp"
 #include "calibration_file.hpp"
 #include "cli_error.hpp"
 #include "commands.hpp"
-#include "config_file.hpp"
 #include "help_text.hpp"
 #include "output_names.hpp"
+#include "pairs_file.hpp"
 #include "quadgrasp/calibration/plane_map_fit.hpp"
 #include "quadgrasp/host/atomic_file.hpp"
 
@@ -51,33 +50,6 @@ bool parse(const std::vector<std::string>& words, CalibrateCommand& command) {
   return true;
 }
 
-// "u v x y" per line: a pixel, then where the robot measured it in millimetres.
-std::vector<calibration::PointPair> read_pairs(const std::string& path) {
-  std::vector<calibration::PointPair> pairs;
-  int number = 0;
-  for (const std::string& line : read_bounded_lines(path)) {
-    ++number;
-    const std::string text = line.substr(0, line.find('#'));
-    std::istringstream words(text);
-    std::vector<double> values;
-    std::string word;
-    bool numbers = true;
-    while (words >> word) {
-      double v = 0;
-      numbers = numbers && read_decimal(word, v) == NumberProblem::None;
-      values.push_back(v);
-    }
-    if (values.empty()) continue;
-    if (!numbers || values.size() != 4)
-      throw CliError(path + ":" + std::to_string(number) +
-                     ": expected 'u v x y' (pixels, then millimetres), got '" + text + "'");
-    if (pairs.size() == std::size_t(calibration::kMaxPairs))
-      throw CliError(path + ": more than " + std::to_string(calibration::kMaxPairs) + " pairs");
-    pairs.push_back({values[0], values[1], values[2], values[3]});
-  }
-  return pairs;
-}
-
 std::string report(const CalibrateCommand& command, const calibration::FitResult& fit,
                    const std::vector<calibration::PointPair>& pairs,
                    const std::vector<double>& residuals) {
@@ -102,7 +74,7 @@ std::string report(const CalibrateCommand& command, const calibration::FitResult
 int run_calibrate(const std::vector<std::string>& words) {
   CalibrateCommand command;
   if (!parse(words, command)) return kExitGrasp;
-  const std::vector<calibration::PointPair> pairs = read_pairs(command.pairs);
+  const std::vector<calibration::PointPair> pairs = read_pairs_file(command.pairs);
   const int needed = calibration::minimum_pairs(command.model);
   if (int(pairs.size()) < needed)
     throw CliError(command.pairs + ": " + std::to_string(pairs.size()) + " point pairs; " +

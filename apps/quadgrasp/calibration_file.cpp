@@ -28,9 +28,14 @@ void parse_row(const Setting& s, double* h) {
 }  // namespace
 
 calibration::PlaneMap read_calibration_file(const std::string& path) {
+  return parse_calibration(read_config_file(path), path);
+}
+
+calibration::PlaneMap parse_calibration(const std::vector<Setting>& settings,
+                                        const std::string& path) {
   calibration::PlaneMap map;
   bool seen[4] = {false, false, false, false};  // model, row1, row2, row3
-  for (const Setting& s : read_config_file(path)) {
+  for (const Setting& s : settings) {
     if (s.key == "model") {
       if (s.value == "affine") map.model = calibration::Model::Affine;
       else if (s.value == "homography") map.model = calibration::Model::Homography;

@@ -44,43 +44,65 @@ std::string setting_name(const Setting& s) {
   return s.origin.rfind("--", 0) == 0 ? s.origin : s.origin + ": " + s.key;
 }
 
+std::string BoundedLines::take(char c) {
+  if (++total_ > kMaxConfigBytes)
+    return name_ + ": larger than " + std::to_string(kMaxConfigBytes) + " bytes";
+  if (c != '\n' && line_.size() == kMaxLineBytes)
+    return name_ + ":" + std::to_string(lines_.size() + 1) + ": line longer than " +
+           std::to_string(kMaxLineBytes) + " bytes";
+  ended_ = c == '\n';
+  if (ended_) {
+    lines_.push_back(line_);
+    line_.clear();
+  } else {
+    line_ += c;
+  }
+  return "";
+}
+
+std::vector<std::string> BoundedLines::finish() {
+  if (!ended_ && !line_.empty()) lines_.push_back(line_);
+  line_.clear();
+  ended_ = true;
+  return std::move(lines_);
+}
+
 std::vector<std::string> read_bounded_lines(const std::string& path) {
   std::FILE* file = open_config(path);
-  std::vector<std::string> lines;
-  std::string line;
-  std::size_t total = 0;
-  bool ended = false;
+  BoundedLines lines(path);
   for (int c; (c = std::fgetc(file)) != EOF;) {
-    std::string problem;
-    if (++total > kMaxConfigBytes)
-      problem = path + ": larger than " + std::to_string(kMaxConfigBytes) + " bytes";
-    else if (c != '\n' && line.size() == kMaxLineBytes)
-      problem = path + ":" + std::to_string(lines.size() + 1) + ": line longer than " +
-                std::to_string(kMaxLineBytes) + " bytes";
+    const std::string problem = lines.take(char(c));
     if (!problem.empty()) {
       std::fclose(file);
       throw CliError(problem);
-    }
-    ended = c == '\n';
-    if (ended) {
-      lines.push_back(line);
-      line.clear();
-    } else {
-      line += char(c);
     }
   }
   const bool failed = std::ferror(file);
   const int e = errno;
   std::fclose(file);
   if (failed) throw CliError(path + ": " + std::strerror(e));
-  if (!ended && !line.empty()) lines.push_back(line);
-  return lines;
+  return lines.finish();
+}
+
+std::vector<std::string> split_bounded_lines(const std::string& name, const char* data,
+                                             std::size_t size) {
+  BoundedLines lines(name);
+  for (std::size_t i = 0; i < size; ++i) {
+    const std::string problem = lines.take(data[i]);
+    if (!problem.empty()) throw CliError(problem);
+  }
+  return lines.finish();
 }
 
 std::vector<Setting> read_config_file(const std::string& path) {
+  return parse_config_lines(read_bounded_lines(path), path);
+}
+
+std::vector<Setting> parse_config_lines(const std::vector<std::string>& lines,
+                                        const std::string& path) {
   std::vector<Setting> settings;
   int number = 0;
-  for (const std::string& line : read_bounded_lines(path)) {
+  for (const std::string& line : lines) {
     ++number;
     const std::string origin = path + ":" + std::to_string(number);
     if (line.find('\0') != std::string::npos) throw CliError(origin + ": a NUL byte");
