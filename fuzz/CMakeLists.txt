@@ -36,3 +36,32 @@ target_compile_definitions(planner_fuzzer PRIVATE QUADGRASP_MAX_WIDTH=96 QUADGRA
 target_compile_options(planner_fuzzer PRIVATE ${sanitizers} -g -O1 -Wall -Wextra
                        -fno-exceptions -fno-rtti -ffp-contract=off)
 target_link_options(planner_fuzzer PRIVATE ${sanitizers})
+
+# The CLI's file parsers (config, calibration, point pairs) with what they need: the settings
+# library's sources, the calibration room and the core (validate()), instrumented once.
+file(GLOB calibration_sources ${product}/calibration/src/*.cpp)
+set(cli_dir ${product}/apps/quadgrasp)
+add_library(cli_files_fuzzed STATIC
+  ${cli_dir}/arguments.cpp ${cli_dir}/config_file.cpp ${cli_dir}/plan_settings.cpp
+  ${cli_dir}/downscale.cpp ${cli_dir}/calibration_file.cpp ${cli_dir}/pairs_file.cpp
+  ${calibration_sources} ${core_sources})
+target_include_directories(cli_files_fuzzed PUBLIC ${cli_dir} ${product}/core/include
+                           ${product}/calibration/include)
+target_compile_options(cli_files_fuzzed PUBLIC ${sanitizers} -g -O1 -Wall -Wextra)
+target_link_options(cli_files_fuzzed PUBLIC ${sanitizers})
+foreach(name config_file_fuzzer calibration_file_fuzzer pairs_file_fuzzer)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE cli_files_fuzzed)
+endforeach()
+
+# The CANopen master and the simulated drive on canopen/sim's in-memory bus, built as the
+# product builds them (no exceptions, no RTTI).
+file(GLOB canopen_sources ${product}/canopen/src/*.cpp)
+add_executable(canopen_master_fuzzer canopen_master_fuzzer.cpp ${canopen_sources}
+  ${product}/canopen/sim/src/cia402_gripper_sim.cpp ${product}/canopen/sim/src/in_memory_bus.cpp
+  ${product}/canopen/sim/src/sim_object_dictionary.cpp ${product}/hal/src/names.cpp)
+target_include_directories(canopen_master_fuzzer PRIVATE ${product}/canopen/include
+                           ${product}/canopen/sim/include ${product}/hal/include)
+target_compile_options(canopen_master_fuzzer PRIVATE ${sanitizers} -g -O1 -Wall -Wextra
+                       -fno-exceptions -fno-rtti)
+target_link_options(canopen_master_fuzzer PRIVATE ${sanitizers})

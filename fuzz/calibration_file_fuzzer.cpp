@@ -1,0 +1,69 @@
+// libFuzzer target: any bytes as a `--calibration` file (apps/quadgrasp/calibration_file.cpp).
+// Promises: a refusal is one line naming the file; an accepted map is finite, within the
+// strict numbers' range, an affine map's last row is 0 0 1 and no map's last row is all zero;
+// the same bytes give the same answer; and what the writer (calibration_text(), as
+// `quadgrasp calibrate` writes it) makes of an accepted map reads back bit for bit.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+#include "arguments.hpp"
+#include "calibration_file.hpp"
+#include "cli_error.hpp"
+#include "cli_fuzz_promises.hpp"
+#include "config_file.hpp"
+
+namespace {
+
+using namespace quadgrasp;
+using namespace quadgrasp::cli;
+using fuzz::require;
+
+const std::string kName = "fuzz.cal";
+
+struct Parsed {
+  bool ok = false;
+  calibration::PlaneMap map;
+  std::string error;
+};
+
+Parsed parse(const char* data, std::size_t size) {
+  Parsed parsed;
+  try {
+    parsed.map = parse_calibration(parse_config_lines(split_bounded_lines(kName, data, size), kName), kName);
+    parsed.ok = true;
+  } catch (const CliError& e) {
+    require(e.status == kExitBadInput);
+    parsed.error = e.what();
+  }
+  return parsed;
+}
+
+bool same(const calibration::PlaneMap& a, const calibration::PlaneMap& b) {
+  return a.model == b.model && std::memcmp(a.h, b.h, sizeof a.h) == 0;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const char* text = reinterpret_cast<const char*>(data);
+  const Parsed first = parse(text, size);
+  const Parsed second = parse(text, size);
+  require(first.ok == second.ok && first.error == second.error);
+  if (!first.ok) {
+    fuzz::require_error_line(first.error, kName);
+    return 0;
+  }
+  require(same(first.map, second.map));
+  const double* h = first.map.h;
+  for (int i = 0; i < 9; ++i) require(std::isfinite(h[i]) && std::fabs(h[i]) <= kLargestSetting);
+  if (first.map.model == calibration::Model::Affine)
+    require(h[6] == 0.0 && h[7] == 0.0 && h[8] == 1.0);
+  require(!(h[6] == 0.0 && h[7] == 0.0 && h[8] == 0.0));
+  const std::string written = calibration_text(first.map, "# written back\n");
+  const Parsed again = parse(written.data(), written.size());
+  require(again.ok && same(again.map, first.map));
+  return 0;
+}

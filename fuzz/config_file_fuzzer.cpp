@@ -1,0 +1,125 @@
+// libFuzzer target: any bytes as a `--config` file (apps/quadgrasp/config_file.cpp), then the
+// planner settings it holds through the command line's reader (PlanSettingsBuilder). Promises:
+//  - a refusal is one line naming the file (and line);
+//  - an accepted file gives settings with a key and a value, trimmed, free of '#' and '_' in
+//    keys, each naming its line; written back as `key = value` lines they read the same;
+//  - the same bytes give the same answer;
+//  - planner settings the command line accepts resolve to a configuration the planner
+//    validates, every value within its documented range.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cli_error.hpp"
+#include "cli_fuzz_promises.hpp"
+#include "config_file.hpp"
+#include "pick_setting_keys.hpp"
+#include "plan_settings.hpp"
+
+namespace {
+
+using namespace quadgrasp;
+using namespace quadgrasp::cli;
+using fuzz::require;
+
+const std::string kName = "fuzz.conf";
+
+struct Parsed {
+  bool ok = false;
+  std::vector<Setting> settings;
+  std::string error;
+};
+
+Parsed parse(const std::string& name, const char* data, std::size_t size) {
+  Parsed parsed;
+  try {
+    parsed.settings = parse_config_lines(split_bounded_lines(name, data, size), name);
+    parsed.ok = true;
+  } catch (const CliError& e) {
+    require(e.status == kExitBadInput);
+    parsed.error = e.what();
+  }
+  return parsed;
+}
+
+bool trimmed(const std::string& text) {
+  const std::string blanks = " \t\r";
+  return !text.empty() && blanks.find(text.front()) == std::string::npos &&
+         blanks.find(text.back()) == std::string::npos;
+}
+
+void require_well_formed(const std::vector<Setting>& settings) {
+  int last_line = 0;
+  for (const Setting& s : settings) {
+    require(trimmed(s.key) && trimmed(s.value));
+    require(s.key.find_first_of("#=_\n") == std::string::npos);
+    require(s.value.find_first_of("#\n") == std::string::npos);
+    require(s.origin.rfind(kName + ":", 0) == 0);
+    const int line = std::stoi(s.origin.substr(kName.size() + 1));
+    require(line > last_line);
+    last_line = line;
+  }
+}
+
+// The settings written back as a file read the same (keys, values and their order).
+void require_round_trip(const std::vector<Setting>& settings) {
+  std::string text;
+  for (const Setting& s : settings) text += s.key + " = " + s.value + "\n";
+  const Parsed again = parse(kName, text.data(), text.size());
+  require(again.ok && again.settings.size() == settings.size());
+  for (std::size_t i = 0; i < settings.size(); ++i) {
+    require(again.settings[i].key == settings[i].key);
+    require(again.settings[i].value == settings[i].value);
+  }
+}
+
+// The planner keys given as "--key=value" (the file's second reader); calibration names a
+// file and is left out (read_calibration_file() is calibration_file_fuzzer's).
+void require_settings_in_range(const std::vector<Setting>& settings) {
+  std::vector<std::string> words;
+  const auto& keys = planner_setting_keys();
+  for (const Setting& s : settings) {
+    if (s.key == "calibration" || is_pick_setting_key(s.key)) continue;
+    bool known = false;
+    for (const std::string& k : keys) known = known || k == s.key;
+    if (known) words.push_back("--" + s.key + "=" + s.value);
+  }
+  PlanSettingsBuilder builder;
+  try {
+    Arguments arguments(words);
+    while (!arguments.done()) require(builder.take(arguments.take(), arguments));
+    const PlanSettings plan = builder.resolve();
+    require(validate(plan.config) == Status::Ok);
+    const GripperModel& g = plan.config.gripper;
+    for (float length : {g.max_opening_px, g.finger_width_px, g.finger_depth_px})
+      require(length > 0.0f && length <= float(kLargestSetting));
+    require(g.clearance_px >= 0.0f && g.clearance_px <= float(kLargestSetting));
+    require(plan.config.acceptance_bound > 0.0f);
+    require(plan.config.max_level >= 1 && plan.downscale >= 1);
+    require(plan.mm_per_px >= 0.0);
+  } catch (const CliError& e) {
+    require(e.status == kExitBadInput);
+    const std::string message = e.what();
+    require(!message.empty() && message.find('\n') == std::string::npos);
+    require(message.find("--") != std::string::npos);  // names the option
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const char* text = reinterpret_cast<const char*>(data);
+  const Parsed first = parse(kName, text, size);
+  const Parsed second = parse(kName, text, size);
+  require(first.ok == second.ok && first.error == second.error);
+  if (!first.ok) {
+    fuzz::require_error_line(first.error, kName);
+    return 0;
+  }
+  require(first.settings.size() == second.settings.size());
+  require_well_formed(first.settings);
+  require_round_trip(first.settings);
+  require_settings_in_range(first.settings);
+  return 0;
+}
