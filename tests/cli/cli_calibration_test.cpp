@@ -155,3 +155,27 @@ TEST_CASE("too few, collinear and degenerate pairs, and bad files, are one-line 
   check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("none.cal")}, dir),
                        dir.file("none.cal") + ": No such file or directory");
 }
+
+// Found by fuzz/pairs_file_fuzzer: calibrate wrote coefficients beyond the planner settings'
+// 1e9 limit, and --calibration then refused the file it had just written.
+TEST_CASE("every map calibrate writes is read back by --calibration, however large or small its "
+          "coefficients", "[cli][calibration]") {
+  ScratchDir dir;
+  // Nearly degenerate: pairs 2 and 4 are 4 px apart. The homography fits, with huge entries.
+  write_bytes(dir.file("near.txt"), "0 0 100 200\n640 0 260 200\n0 460 100 320\n640 4 180 260\n");
+  const CliRun fit = run_cli({"calibrate", dir.file("near.txt"), "--model", "homography", "--out",
+                              dir.file("near.cal")}, dir);
+  INFO(fit.err);
+  REQUIRE(fit.status == 0);
+  const CliRun plan = run_cli({"plan", kImage, "--json", "--calibration", dir.file("near.cal")}, dir);
+  INFO(plan.err);
+  CHECK(plan.status == 0);
+  // A tiny perspective term, below a float's smallest normal number, is a map all the same.
+  write_bytes(dir.file("tiny.cal"),
+              "model = homography\nrow1 = 1 0 0\nrow2 = 0 1 0\nrow3 = 4.9406564584124654e-324 0 1\n");
+  CHECK(run_cli({"plan", kImage, "--json", "--calibration", dir.file("tiny.cal")}, dir).status == 0);
+  // What no double holds is still refused, naming the row.
+  write_bytes(dir.file("huge.cal"), "model = homography\nrow1 = 1e400 0 0\nrow2 = 0 1 0\nrow3 = 0 0 1\n");
+  check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("huge.cal")}, dir),
+                       dir.file("huge.cal") + ":2: row1: '1e400 0 0' is not three numbers");
+}
