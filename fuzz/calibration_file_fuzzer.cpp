@@ -1,6 +1,6 @@
 // libFuzzer target: any bytes as a `--calibration` file (apps/quadgrasp/calibration_file.cpp).
-// Promises: a refusal is one line naming the file; an accepted map is finite, within the
-// strict numbers' range, an affine map's last row is 0 0 1 and no map's last row is all zero;
+// Promises: a refusal is one line naming the file; an accepted map is finite (any double, as
+// the writer may write any), an affine map's last row is 0 0 1 and no map's last row is all zero;
 // the same bytes give the same answer; and what the writer (calibration_text(), as
 // `quadgrasp calibrate` writes it) makes of an accepted map reads back bit for bit.
 #include <cmath>
@@ -58,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   require(same(first.map, second.map));
   const double* h = first.map.h;
-  for (int i = 0; i < 9; ++i) require(std::isfinite(h[i]) && std::fabs(h[i]) <= kLargestSetting);
+  for (int i = 0; i < 9; ++i) require(std::isfinite(h[i]));
   if (first.map.model == calibration::Model::Affine)
     require(h[6] == 0.0 && h[7] == 0.0 && h[8] == 1.0);
   require(!(h[6] == 0.0 && h[7] == 0.0 && h[8] == 0.0));

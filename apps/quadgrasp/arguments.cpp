@@ -83,6 +83,17 @@ NumberProblem read_decimal(const std::string& text, double& value) {
   return NumberProblem::None;
 }
 
+NumberProblem read_double(const std::string& text, double& value) {
+  if (!plain_decimal(text)) return NumberProblem::NotANumber;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), nullptr);
+  if (!std::isfinite(v)) return NumberProblem::TooLarge;
+  // Underflow to a denormal keeps the value; underflow to zero loses it.
+  if (errno == ERANGE && v == 0.0) return NumberProblem::TooSmall;
+  value = v;
+  return NumberProblem::None;
+}
+
 std::string number_problem(const std::string& what, const std::string& text,
                            NumberProblem problem, const char* unit) {
   char limit[32];

@@ -33,6 +33,9 @@ enum class NumberProblem { None, NotANumber, TooSmall, TooLarge };
 // Strict: a plain decimal ("0.7", "7e-1", "+5"), no hex, blanks, inf or nan; and a number
 // within +-kLargestSetting that a float holds as a normal number (or zero).
 NumberProblem read_decimal(const std::string& text, double& value);
+// The same plain decimal as any finite double, for values that stay doubles (a calibration's
+// coefficients, written with %.17g): only what no double holds is refused.
+NumberProblem read_double(const std::string& text, double& value);
 // The one-line message for `problem` ("--bound: 1e39 is out of range (at most 1e+09)");
 // `unit` follows the limit (" px").
 std::string number_problem(const std::string& what, const std::string& text,

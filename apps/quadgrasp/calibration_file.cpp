@@ -10,14 +10,15 @@
 namespace quadgrasp::cli {
 namespace {
 
-// Three strict numbers separated by blanks, into h[0..3).
+// Three strict numbers separated by blanks, into h[0..3): any finite double, so that every map
+// calibration_text() writes reads back.
 void parse_row(const Setting& s, double* h) {
   std::istringstream words(s.value);
   std::string word;
   int n = 0;
   while (words >> word) {
     double v = 0;
-    const NumberProblem problem = read_decimal(word, v);
+    const NumberProblem problem = read_double(word, v);
     if (problem != NumberProblem::None || n == 3)
       throw CliError(s.origin + ": " + s.key + ": '" + s.value + "' is not three numbers");
     h[n++] = v;
