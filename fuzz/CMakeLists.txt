@@ -38,13 +38,14 @@ target_compile_options(planner_fuzzer PRIVATE ${sanitizers} -g -O1 -Wall -Wextra
 target_link_options(planner_fuzzer PRIVATE ${sanitizers})
 
 # The CLI's file parsers (config, calibration, point pairs) with what they need: the settings
-# library's sources, the calibration room and the core (validate()), instrumented once.
+# library's sources, the calibration room and the two core files validate() needs (the rest
+# of the core is planner_fuzzer's), instrumented once.
 file(GLOB calibration_sources ${product}/calibration/src/*.cpp)
 set(cli_dir ${product}/apps/quadgrasp)
 add_library(cli_files_fuzzed STATIC
   ${cli_dir}/arguments.cpp ${cli_dir}/config_file.cpp ${cli_dir}/plan_settings.cpp
   ${cli_dir}/downscale.cpp ${cli_dir}/calibration_file.cpp ${cli_dir}/pairs_file.cpp
-  ${calibration_sources} ${core_sources})
+  ${calibration_sources} ${product}/core/src/planner_config.cpp ${product}/core/src/status.cpp)
 target_include_directories(cli_files_fuzzed PUBLIC ${cli_dir} ${product}/core/include
                            ${product}/calibration/include)
 target_compile_options(cli_files_fuzzed PUBLIC ${sanitizers} -g -O1 -Wall -Wextra)
