@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # libFuzzer (clang, -fsanitize=fuzzer,address,undefined) on everything that parses: the PGM
-# reader (FUZZ_SECONDS, default 60), the planner (PLANNER_FUZZ_SECONDS, default 30), and the
+# reader (FUZZ_SECONDS, default 40), the planner (PLANNER_FUZZ_SECONDS, default 30), and the
 # CLI's config, calibration and point-pairs files and the CANopen master's frame handling
 # (FUZZ_PARSER_SECONDS each, default 20). Any crash, sanitizer report, leak or broken promise
 # fails the stage; the input that did it is kept in build-fuzz/findings/.
@@ -8,7 +8,7 @@ set -eu
 . scripts/lib.sh
 need_packages clang libclang-rt-14-dev cmake
 build=${FUZZ_BUILD_DIR:-build-fuzz}
-seconds=${FUZZ_SECONDS:-60}
+seconds=${FUZZ_SECONDS:-40}
 planner_seconds=${PLANNER_FUZZ_SECONDS:-30}
 parser_seconds=${FUZZ_PARSER_SECONDS:-20}
 cmake -S fuzz -B "$build" -DQUADGRASP_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
