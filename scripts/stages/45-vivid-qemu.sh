@@ -93,6 +93,16 @@ kill $writer 2>/dev/null; wait $writer 2>/dev/null
 # No signal on the input: no frames come, the wait ends at its deadline.
 ctl -d $CAP --set-ctrl loop_video=0 >/dev/null
 ctl -d $CAP --set-ctrl hdmi_signal_mode=0 >/dev/null 2>&1 || true
+# A frame the driver flags as corrupt is that frame's error: its JSON line names it bad_frame.
+"$BIN/quadgrasp" watch --camera $CAP --json --frames 300 >"$LOG/flagged.jsonl" 2>"$LOG/flagged.err" &
+watcher=$!
+sleep 1; ctl -d $CAP --set-ctrl inject_v4l2_buf_flag_error=1 >/dev/null 2>&1
+wait $watcher; rc=$?
+grep '"status":"error"' "$LOG/flagged.jsonl" | head -1
+[ $rc -ne 2 ] && grep -q '"detail":"bad_frame"' "$LOG/flagged.jsonl" \
+  && ! grep -q '"detail":"cannot_open"' "$LOG/flagged.jsonl" \
+  && ok "a corrupt frame: its --json line says bad_frame, the watch goes on" \
+  || bad "flagged frame: rc=$rc $(grep -c . "$LOG/flagged.jsonl") lines"
 
 # Device gone mid-stream: vivid's error-injection control emulates an unplug.
 "$BIN/quadgrasp" watch --camera $CAP >"$LOG/gone.log" 2>&1 &
