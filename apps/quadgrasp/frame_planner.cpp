@@ -31,7 +31,6 @@ bool FramePlanner::plan_next(hal::Camera& camera, const std::string& path_for_er
   record.capture_status = captured;
   record.path = path_for_errors;
   if (captured != hal::CaptureStatus::Ok) {
-    record.read_status = host::PgmStatus::CannotOpen;
     record.read_error = camera.error();
     if (captured == hal::CaptureStatus::FrameTooLarge)
       record.read_error += n > 1 ? "; or a larger --downscale N" : "; or plan with --downscale N";

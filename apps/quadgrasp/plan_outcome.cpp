@@ -19,10 +19,28 @@ const char* read_detail(host::PgmStatus status) {
   return "bad_image";
 }
 
+// A live camera's failure, which has no file reader's status.
+const char* capture_detail(hal::CaptureStatus status) {
+  switch (status) {
+    case hal::CaptureStatus::Ok: return "ok";
+    case hal::CaptureStatus::EndOfStream: return "end_of_stream";
+    case hal::CaptureStatus::FrameTooLarge: return "frame_too_large";
+    case hal::CaptureStatus::BadFrame: return "bad_frame";
+    case hal::CaptureStatus::DeviceError: return "device_error";
+    case hal::CaptureStatus::Timeout: return "timeout";
+  }
+  return "camera_error";
+}
+
 }  // namespace
 
 PlanOutcome outcome_of(const PlanRecord& record) {
-  if (!record.read) return {"error", read_detail(record.read_status), kExitBadInput};
+  if (!record.read) {
+    const bool file_failed = record.read_status != host::PgmStatus::Ok;
+    return {"error",
+            file_failed ? read_detail(record.read_status) : capture_detail(record.capture_status),
+            kExitBadInput};
+  }
   const Status status = record.result.status;
   const char* detail = status_name(status);
   switch (status) {
