@@ -7,10 +7,13 @@
 # foreground", exit 2), and the default 160/24/12 px gripper misjudges Kimia-99 and Cornell.
 #
 #   scripts/graspeval-shared.sh [SHARED_DIR] [OUT_DIR]   (defaults ../shared, build/graspeval)
+#   QUADGRASP_PLAN_OPTIONS='--weights 0.3,0.4,0.3 --bound 0.75' scripts/graspeval-shared.sh
 #
-# Writes OUT_DIR/plans.jsonl (quadgrasp batch --jsonl), OUT_DIR/checks.tsv and prints
-# graspeval's per-folder table. Needs the host build ($HOST_BUILD_DIR) and Debian's
-# python3-numpy and python3-scipy.
+# Writes OUT_DIR/plans.jsonl (quadgrasp batch --jsonl), OUT_DIR/checks.tsv and
+# OUT_DIR/cornell.tsv, prints graspeval's per-folder table and the Cornell rectangle metric.
+# QUADGRASP_PLAN_OPTIONS (unquoted words) go to every batch: how the cost was tuned
+# (docs/algorithm.md). Needs the host build ($HOST_BUILD_DIR) and Debian's python3-numpy and
+# python3-scipy.
 set -eu
 . scripts/lib.sh
 shared=${1:-../shared}
@@ -28,10 +31,11 @@ tail -n +2 "$params" | while IFS=$'\t' read -r folder opening width depth mu; do
   [ -n "$images" ] || continue
   # Exit 1 (some image without a grasp) is an answer here, not a failure.
   # shellcheck disable=SC2086
-  "$program" batch $images --jsonl "$out/$folder.jsonl" --max-opening "$opening" \
+  "$program" batch $images --jsonl "$out/$folder.jsonl" ${QUADGRASP_PLAN_OPTIONS:-} --max-opening "$opening" \
     --finger-width "$width" --finger-depth "$depth" > "$out/$folder.batch.txt" 2>&1 || [ $? = 1 ]
   echo "$folder (gripper $opening/$width/$depth px, mu $mu): $(head -1 "$out/$folder.batch.txt")"
   cat "$out/$folder.jsonl" >> "$out/plans.jsonl"
 done
 /usr/bin/python3 "$checker" batch-check "$out/plans.jsonl" --params "$params" --out "$out/checks.tsv"
 /usr/bin/python3 "$checker" summarize "$out/checks.tsv" --title "quadgrasp on $shared/data"
+/usr/bin/python3 "$checker" cornell-score "$out/plans.jsonl" --params "$params" --out "$out/cornell.tsv"
