@@ -13,8 +13,10 @@ namespace quadgrasp::cli {
   "  --threshold V|otsu  fixed grey threshold 0..254, or Otsu's (default otsu)\n"              \
   "  --polarity P        auto (from the frame border), brighter or darker part (default auto)\n" \
   "  --min-area PX       smallest part in px; smaller specks are ignored (default 10)\n"      \
-  "  --median R          median clean-up of a noisy photo before the threshold, radius\n"     \
-  "                      0..3 ((2R+1)^2 window; 2 = 5x5), 0 = off (default 0)\n"              \
+  "  --median auto|off|R median clean-up of a noisy photo before the threshold: auto\n"     \
+  "                      a 5x5 median only when the frame looks noisy (many specks),\n"     \
+  "                      off, or R = 1..3 on every frame ((2R+1)^2 window; 0 = off)\n"     \
+  "                      (default auto)\n"                                                   \
   "  --part largest|all|nearest X,Y  the part to plan: the largest wholly in view, every\n" \
   "                      part as well (all), or the one nearest the pixel X,Y (default\n"     \
   "                      largest)\n"                                                           \

@@ -81,6 +81,8 @@ std::string part_json(const PartSummary& p) {
          ",\"parts_in_view\":" + std::to_string(p.parts_in_view) +
          ",\"parts_in_order\":" + std::to_string(p.parts_in_order) +
          ",\"rank\":" + std::to_string(p.rank) +
+         ",\"median_radius\":" + std::to_string(p.median_radius) +
+         ",\"specks\":" + std::to_string(p.specks) +
          ",\"bbox\":" + bbox_json(p) + "}";
 }
 

@@ -142,6 +142,22 @@ CostWeights parse_weights(const Setting& s) {
   return weights;
 }
 
+// auto | off | R: R = 0 is off, 1..3 the median of every frame with that radius.
+void parse_median(const Setting& s, SegmentationConfig& segmentation) {
+  if (s.value == "auto") {
+    segmentation.cleanup = NoiseCleanup::Auto;
+  } else if (s.value == "off") {
+    segmentation.cleanup = NoiseCleanup::Off;
+  } else {
+    long radius = 0;
+    if (!parse_integers(s.value, 1, 0, kMaxMedianRadius, &radius))
+      throw CliError(name_of(s) + ": '" + s.value + "' is not auto, off or a radius 0.." +
+                     std::to_string(kMaxMedianRadius));
+    segmentation.cleanup = radius == 0 ? NoiseCleanup::Off : NoiseCleanup::Always;
+    if (radius > 0) segmentation.median_radius = int(radius);
+  }
+}
+
 void apply(const Setting& s, PlanSettings& settings, Lengths& lengths) {
   PlannerConfig& c = settings.config;
   const std::string& k = s.key;
@@ -162,7 +178,7 @@ void apply(const Setting& s, PlanSettings& settings, Lengths& lengths) {
     c.segmentation.min_part_area_px =
         std::uint32_t(parse_integer(name_of(s), s.value, 1, long(kMaxPixels)));
   } else if (k == "median") {
-    c.segmentation.median_radius = int(parse_integer(name_of(s), s.value, 0, kMaxMedianRadius));
+    parse_median(s, c.segmentation);
   } else if (k == "part") {
     parse_part(s, c.segmentation.part, settings.every_part);
   } else if (k == "roi") {

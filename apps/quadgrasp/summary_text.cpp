@@ -73,6 +73,9 @@ std::string plan_summary(const PlanRecord& record, double mm_per_px) {
     out += format("part    %u px, centroid (%.1f, %.1f), threshold %u, part %s, %d in view\n",
                   r.part.area_px, r.part.centroid.x, r.part.centroid.y, r.part.threshold,
                   r.part.part_darker ? "darker" : "brighter", r.part.parts_in_view);
+    if (r.part.median_radius > 0)
+      out += format("noise   %u specks: cleaned with a %dx%d median first\n", r.part.specks,
+                    2 * r.part.median_radius + 1, 2 * r.part.median_radius + 1);
     if (r.part.rank > 0)
       out += format("choice  part %d of %d in order: the %d before it had no grasp\n",
                     r.part.rank + 1, r.part.parts_in_order, r.part.rank);

@@ -35,7 +35,8 @@ Status validate(const PlannerConfig& c) {
                   c.max_level >= 1 && c.max_level <= kMaxLevels && c.max_first_contacts >= 1 && c.alternatives >= 0 &&
                   c.alternatives <= kMaxAlternatives && c.part_fallbacks >= 0 &&
                   c.part_fallbacks <= kMaxPartFallbacks && valid_selection(c.segmentation.part) &&
-                  c.segmentation.median_radius >= 0 && c.segmentation.median_radius <= kMaxMedianRadius;
+                  c.segmentation.median_radius >= 1 && c.segmentation.median_radius <= kMaxMedianRadius &&
+                  c.segmentation.cleanup <= NoiseCleanup::Always;
   return ok ? Status::Ok : Status::InvalidConfig;
 }
 

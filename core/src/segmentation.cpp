@@ -177,12 +177,18 @@ double border_mean(const ImageView& image) {
   return double(sum) / double(count);
 }
 
+// A frame's histogram and its uniform rows: what thresholding reads, kept for a second look.
+struct FrameStatistics {
+  std::uint32_t histogram[256];
+  UniformRows uniform;
+};
+
 // Threshold and polarity. A frame holding only 0 and one other value is a silhouette: its part
 // is the non-zero pixels, whatever the border says.
 Classifier choose_classifier(const ImageView& image, const SegmentationConfig& config,
-                             PartSummary& part, UniformRows& uniform) {
-  std::uint32_t histogram[256];
-  histogram_of(image, histogram, uniform);
+                             PartSummary& part, FrameStatistics& statistics) {
+  const std::uint32_t* histogram = statistics.histogram;
+  histogram_of(image, statistics.histogram, statistics.uniform);
   int levels_used = 0;
   for (int v = 0; v < 256; ++v) levels_used += histogram[v] != 0;
   part.binary_input = levels_used <= 2 && histogram[0] != 0;
@@ -192,8 +198,17 @@ Classifier choose_classifier(const ImageView& image, const SegmentationConfig& c
   if (config.polarity == Polarity::PartDarker) c.part_darker = true;
   else if (config.polarity == Polarity::Auto && !part.binary_input)
     c.part_darker = border_mean(image) > double(c.threshold);
-  part.threshold = c.threshold;
-  part.part_darker = c.part_darker;
+  return c;
+}
+
+// Otsu's threshold again, over the part's side of `c`'s threshold only. A part of a few
+// hundredths of a noisy frame is too small a class for Otsu, which then splits the table's
+// wide peak in two; the part and the table's near half are then the two classes.
+Classifier narrowed_to_part_side(const std::uint32_t histogram[256], Classifier c) {
+  std::uint32_t side[256] = {};
+  for (int v = 0; v < 256; ++v)
+    if (c.part_darker ? v <= c.threshold : v > c.threshold) side[v] = histogram[v];
+  c.threshold = otsu_threshold(side);
   return c;
 }
 
@@ -275,6 +290,22 @@ void measure_components(const ImageView& image, const RegionOfInterest& region,
   }
 }
 
+struct ComponentCount {
+  std::uint32_t all = 0;
+  std::uint32_t specks = 0;  // below the minimum area: a clean frame has few, noise thousands
+};
+
+ComponentCount count_components(const RunTable& filled, const std::uint32_t* area,
+                                std::uint32_t min_area) {
+  ComponentCount count;
+  for (std::uint32_t r = 0; r < filled.count; ++r) {
+    if (filled.runs[r].link != r) continue;
+    ++count.all;
+    count.specks += (area[r] & kAreaBits) < min_area;
+  }
+  return count;
+}
+
 void rasterise(const ImageView& image, RunTable& filled, const std::uint32_t* area,
                std::uint32_t min_area, std::uint32_t chosen, const MutableImageView& mask,
                PartSummary& part) {
@@ -334,24 +365,91 @@ std::uint8_t otsu_threshold(const std::uint32_t histogram[256]) {
   return static_cast<std::uint8_t>(best_t);
 }
 
+namespace {
+
+// The frame's components, from the threshold to their areas.
+struct Labelling {
+  bool fits = false;  // false: the runs did not fit the tables
+  std::uint32_t components = 0;
+  std::uint32_t parts = 0;  // components of at least the minimum area
+};
+
+Labelling label_components(const ImageView& image, Classifier classifier,
+                           const UniformRows& uniform, const SegmentationConfig& config,
+                           SegmentationBuffers& buffers, PartSummary& part) {
+  const bool binary_input = part.binary_input;
+  part = PartSummary{};
+  part.binary_input = binary_input;
+  part.threshold = classifier.threshold;
+  part.part_darker = classifier.part_darker;
+  part.min_x = image.width;
+  part.min_y = image.height;
+  Labelling labelling;
+  if (!label_background(image, classifier, uniform, buffers.background) ||
+      !label_filled(image, buffers.background, buffers.filled))
+    return labelling;
+  measure_components(image, config.part.region, buffers.filled, buffers.component_area);
+  const ComponentCount count =
+      count_components(buffers.filled, buffers.component_area, config.min_part_area_px);
+  part.specks = count.specks;
+  labelling.fits = true;
+  labelling.components = count.all;
+  labelling.parts = count.all - count.specks;
+  return labelling;
+}
+
+bool looks_noisy(const Labelling& labelling, const PartSummary& part, const RunTable& filled) {
+  return !labelling.fits ||
+         (part.specks >= kNoisySpeckMinimum && part.specks * kNoisySpeckShare > filled.count);
+}
+
+// `a` is the better segmentation: it fits, keeps a part and is less fragmented than `b`.
+bool fewer_components(const Labelling& a, const Labelling& b) {
+  return a.fits && a.parts > 0 && (!b.fits || a.components < b.components);
+}
+
+// Thresholds and labels `image`, the frame or its median. On a median, Otsu is tried once more
+// over the part's side of its threshold, and kept when it leaves fewer components: a part of a
+// few thousandths of a noisy frame is then found although Otsu split the table instead.
+// A fixed threshold is the user's and is kept.
+Labelling label_frame(const ImageView& image, bool cleaned, const SegmentationConfig& config,
+                      SegmentationBuffers& buffers, PartSummary& part) {
+  FrameStatistics statistics;
+  const Classifier first = choose_classifier(image, config, part, statistics);
+  const Labelling labelling =
+      label_components(image, first, statistics.uniform, config, buffers, part);
+  if (!cleaned || config.threshold_mode != ThresholdMode::Otsu || part.binary_input)
+    return labelling;
+  const Classifier narrowed = narrowed_to_part_side(statistics.histogram, first);
+  const Labelling second =
+      label_components(image, narrowed, statistics.uniform, config, buffers, part);
+  if (fewer_components(second, labelling)) return second;
+  return label_components(image, first, statistics.uniform, config, buffers, part);
+}
+
+}  // namespace
+
 Status segment(const ImageView& frame, const SegmentationConfig& config,
                SegmentationBuffers& buffers, const MutableImageView& part_mask,
                PartSummary& part) {
   // The cleaned frame lives in the mask's memory: it is read until the runs are labelled, and
   // the mask is written only after that.
-  if (config.median_radius > 0) median_filter(frame, config.median_radius, part_mask);
-  const ImageView image = config.median_radius > 0 ? part_mask.view() : frame;
-  part = PartSummary{};
-  part.min_x = image.width;
-  part.min_y = image.height;
-  UniformRows uniform;
-  const Classifier classifier = choose_classifier(image, config, part, uniform);
-  if (!label_background(image, classifier, uniform, buffers.background) ||
-      !label_filled(image, buffers.background, buffers.filled)) {
+  const ImageView cleaned = part_mask.view();
+  bool use_median = config.cleanup == NoiseCleanup::Always;
+  if (use_median) median_filter(frame, config.median_radius, part_mask);
+  Labelling labelling =
+      label_frame(use_median ? cleaned : frame, use_median, config, buffers, part);
+  if (config.cleanup == NoiseCleanup::Auto && looks_noisy(labelling, part, buffers.filled)) {
+    use_median = true;
+    median_filter(frame, config.median_radius, part_mask);
+    labelling = label_frame(cleaned, true, config, buffers, part);
+  }
+  const ImageView image = use_median ? cleaned : frame;
+  if (use_median) part.median_radius = config.median_radius;
+  if (!labelling.fits) {
     clear_mask(image, part_mask);
     return without_part(Status::RunsFull, part);
   }
-  measure_components(image, config.part.region, buffers.filled, buffers.component_area);
   const PartChoiceMade choice =
       choose_part(buffers.filled, image.height, buffers.component_area, config.min_part_area_px,
                   config.part, buffers.background.runs);

@@ -201,11 +201,14 @@ TEST_CASE("batch --part all --csv: one row a part, numbered in order", "[cli][pa
   CHECK(ok == 23);
 }
 
-TEST_CASE("option --median R: 0..3, anything else one line naming it, exit 2", "[cli][part]") {
+TEST_CASE("option --median auto|off|R: anything else one line naming it, exit 2", "[cli][part]") {
   ScratchDir dir;
   const std::string image = two_bars(dir);
-  CHECK(run_cli({"plan", image, "--median", "2"}, dir).status == 0);
-  for (const char* bad : {"4", "-1", "x", "1.5"}) {
+  for (const char* good : {"auto", "off", "0", "1", "2", "3"}) {
+    INFO(good);
+    CHECK(run_cli({"plan", image, "--median", good}, dir).status == 0);
+  }
+  for (const char* bad : {"4", "-1", "x", "1.5", "", "Auto", "auto,2", "2,"}) {
     const CliRun r = run_cli({"plan", image, "--median", bad}, dir);
     INFO(bad);
     CHECK(r.status == 2);

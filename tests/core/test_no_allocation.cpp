@@ -70,7 +70,7 @@ TEST_CASE("every part, the hand-over to the next part and the median clean-up al
   static ScenePlan parts;
   static PlanResult result;
   PlannerConfig cleaned;
-  cleaned.segmentation.median_radius = 2;
+  cleaned.segmentation.cleanup = NoiseCleanup::Always;
   cleaned.segmentation.part.choice = PartChoice::Nearest;
   cleaned.segmentation.part.point_x = 300;
   Workspace& ws = shared_workspace();

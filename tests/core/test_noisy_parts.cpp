@@ -33,20 +33,24 @@ Canvas noisy_part(double sigma, std::uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE("Noisy part: sigma 40 defeats the plain threshold, a 5x5 median plans it") {
+TEST_CASE("Noisy part: sigma 40 defeats the plain threshold, the default's median plans it") {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     INFO("seed " << seed);
     const Canvas canvas = noisy_part(40.0, seed);
-    const PlanResult plain = plan_on(canvas);
-    CHECK(plain.status != Status::Ok);
-    PlannerConfig config;
-    config.segmentation.median_radius = 2;
-    const PlanResult cleaned = plan_on(canvas, config);
-    REQUIRE(cleaned.status == Status::Ok);
-    CHECK(std::abs(cleaned.part.centroid.x - 300.0f) < 3.0f);
-    CHECK(std::abs(cleaned.part.centroid.y - 260.0f) < 3.0f);
-    CHECK(std::abs(double(cleaned.part.area_px) - 140.0 * 80.0) < 0.05 * 140.0 * 80.0);
-    CHECK(cleaned.grasp.width_px <= grasp_opening_limit_px(config.gripper));
+    PlannerConfig plain;
+    plain.segmentation.cleanup = NoiseCleanup::Off;
+    CHECK(plan_on(canvas, plain).status != Status::Ok);
+    PlannerConfig always;
+    always.segmentation.cleanup = NoiseCleanup::Always;
+    for (const PlannerConfig& config : {PlannerConfig{}, always}) {
+      const PlanResult cleaned = plan_on(canvas, config);
+      REQUIRE(cleaned.status == Status::Ok);
+      CHECK(cleaned.part.median_radius == 2);
+      CHECK(std::abs(cleaned.part.centroid.x - 300.0f) < 3.0f);
+      CHECK(std::abs(cleaned.part.centroid.y - 260.0f) < 3.0f);
+      CHECK(std::abs(double(cleaned.part.area_px) - 140.0 * 80.0) < 0.05 * 140.0 * 80.0);
+      CHECK(cleaned.grasp.width_px <= grasp_opening_limit_px(config.gripper));
+    }
   }
 }
 
@@ -64,10 +68,16 @@ TEST_CASE("Median filter: a flat frame stays flat, a lone speck disappears, edge
   CHECK(out.at(31, 23) == 200);
 }
 
-TEST_CASE("Median radius out of range is an invalid config") {
+TEST_CASE("Median radius out of range, or an unknown clean-up, is an invalid config") {
+  for (int radius : {-1, 0, kMaxMedianRadius + 1}) {
+    PlannerConfig config;
+    config.segmentation.median_radius = radius;
+    CHECK(validate(config) == Status::InvalidConfig);
+  }
   PlannerConfig config;
-  config.segmentation.median_radius = kMaxMedianRadius + 1;
+  config.segmentation.cleanup = static_cast<NoiseCleanup>(3);
   CHECK(validate(config) == Status::InvalidConfig);
-  config.segmentation.median_radius = -1;
-  CHECK(validate(config) == Status::InvalidConfig);
+  config.segmentation.cleanup = NoiseCleanup::Always;
+  config.segmentation.median_radius = kMaxMedianRadius;
+  CHECK(validate(config) == Status::Ok);
 }

@@ -1,27 +1,14 @@
 // Real part images nobody on the team drew: every grasp returned must be valid by the judge.
 #include <catch2/catch.hpp>
-#include <cstdio>
 #include <string>
 
 #include "planning_fixture.hpp"
+#include "test_pgm.hpp"
 
 using namespace quadgrasp;
 using namespace quadgrasp::test;
 
 namespace {
-
-// Enough of PGM for these files (P5, maxval 255, no comments); the real reader is ports/host's.
-Canvas read_test_pgm(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  REQUIRE(f != nullptr);
-  int w = 0, h = 0, maxval = 0;
-  REQUIRE(std::fscanf(f, "P5 %d %d %d", &w, &h, &maxval) == 3);
-  std::fgetc(f);
-  Canvas canvas(w, h);
-  REQUIRE(std::fread(canvas.pixels.data(), 1, canvas.pixels.size(), f) == canvas.pixels.size());
-  std::fclose(f);
-  return canvas;
-}
 
 GripperModel gripper(float opening, float width, float depth) {
   GripperModel g;

@@ -55,6 +55,8 @@ struct PartSummary {
   std::uint8_t threshold = 0;    // the grey level that separated part from background
   bool part_darker = false;      // polarity used
   bool binary_input = false;     // the frame held only 0 and one other value
+  int median_radius = 0;         // the median clean-up applied before the threshold, 0: none
+  std::uint32_t specks = 0;      // components under min_part_area_px in the segmented frame
   int parts_in_view = 0;         // components at least min_part_area_px large
   int parts_in_order = 0;        // of those, the ones wholly in view and in the region
   int rank = 0;                  // the planned part's place in that order: 0 the first choice,

@@ -40,15 +40,24 @@ struct PartSelection {
   int rank = 0;
 };
 
+// When segmentation cleans the frame with a median first (docs/algorithm.md, "Noisy photos").
+enum class NoiseCleanup : std::uint8_t {
+  Auto,    // only when the plain frame looks noisy (segmentation.hpp, kNoisySpeckMinimum): a
+           // clean frame is segmented exactly as with Off
+  Off,     // never
+  Always,  // every frame
+};
+
 struct SegmentationConfig {
   ThresholdMode threshold_mode = ThresholdMode::Otsu;
   std::uint8_t fixed_threshold = 128;  // part pixels are those > threshold (after polarity)
   Polarity polarity = Polarity::Auto;
   // Components smaller than this are specks: neither the part nor an obstacle.
   std::uint32_t min_part_area_px = 10;
-  // Median clean-up before thresholding, radius r (a (2r+1)^2 window; 2 = 5 x 5) for noisy
-  // photos; 0: off (the default: silhouettes and clean photos need none). At most 3.
-  int median_radius = 0;
+  // Median clean-up of a noisy photo before thresholding (median_filter.hpp).
+  NoiseCleanup cleanup = NoiseCleanup::Auto;
+  // Its radius r, a (2r+1)^2 window (2 = 5 x 5), 1..kMaxMedianRadius.
+  int median_radius = 2;
   PartSelection part;
 };
 

@@ -38,6 +38,14 @@ struct SegmentationBuffers {
   std::uint32_t component_area[kMaxRuns];  // per filled-run root; top bit: touches the border
 };
 
+// NoiseCleanup::Auto's sign of noise: the runs do not fit, or at least kNoisySpeckMinimum
+// specks (components under the minimum area) that make up more than a kNoisySpeckShare-th of
+// the filled runs. Measured (docs/algorithm.md): on the 234 development images at most 70
+// specks and 7.4% of the runs (Cornell and coin photos); on the noisy variants 174 and more,
+// and at least 55%.
+constexpr std::uint32_t kNoisySpeckMinimum = 32;
+constexpr std::uint32_t kNoisySpeckShare = 4;
+
 // Otsu's threshold of a 256-bin histogram: the t maximising between-class variance of
 // {<= t} and {> t}.
 std::uint8_t otsu_threshold(const std::uint32_t histogram[256]);
