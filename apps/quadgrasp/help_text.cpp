@@ -23,9 +23,9 @@ namespace quadgrasp::cli {
   "  --roi X,Y,W,H       choose only parts with a pixel in this rectangle (default: frame)\n" \
   "  --part-fallbacks N  parts after the chosen one tried when it has no grasp, 0..3\n"       \
   "                      (default 3)\n"                                                        \
-  "  --bound X           upper bound on an acceptable cost (default 0.7)\n"                    \
+  "  --bound X           upper bound on an acceptable cost (default 0.8)\n"                    \
   "  --weights a,b,c     cost weights of curvature, parallelism, centre distance\n"            \
-  "                      (default 0.35,0.35,0.30)\n"                                           \
+  "                      (default 0.45,0.40,0.15)\n"                                           \
   "  --max-level N       deepest quadtree level searched, 1..12 (default 10)\n"                \
   "  --alternatives K    runner-up grasps to report, 0..4 (default 4)\n"                       \
   "  --exhaustive        try every boundary pixel instead of the quadtree (slow reference)\n"  \

@@ -77,17 +77,18 @@ inline float grasp_opening_limit_px(const GripperModel& gripper) {
 
 // Weights of the paper's cost c = a*sigma_theta + b*|theta1-theta2| + c*d_cm over features
 // that are each normalised so that 1.0 is a marginally stable grasp (docs/algorithm.md).
+// Tuned for the curvature around each contact on ../shared/data (docs/algorithm.md, section 5).
 struct CostWeights {
-  float curvature = 0.35f;
-  float parallelism = 0.35f;
-  float center_distance = 0.30f;
+  float curvature = 0.45f;
+  float parallelism = 0.40f;
+  float center_distance = 0.15f;
 };
 
 struct PlannerConfig {
   SegmentationConfig segmentation;
   GripperModel gripper;
   CostWeights weights;
-  float acceptance_bound = 0.7f;      // the paper's upper bound on an acceptable cost
+  float acceptance_bound = 0.8f;      // upper bound on an acceptable cost (the paper's: 0.7)
   float friction_coefficient = 0.5f;  // mu: the axis must lie within atan(mu) of both normals
   float cone_margin_deg = 4.0f;       // kept inside the cone, for normal-estimation error
   float collision_tolerance = 0.008f; // share of a finger's area that part pixels may touch
