@@ -1,8 +1,10 @@
 // Noisy photos: a small part in a large frame under Gaussian noise, with and without the median
 // clean-up. The noise is generated here, deterministically, so the test needs no image file.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "planning_fixture.hpp"
 #include "quadgrasp/median_filter.hpp"
@@ -66,6 +68,36 @@ TEST_CASE("Median filter: a flat frame stays flat, a lone speck disappears, edge
   CHECK(out.at(15, 10) == 100);
   CHECK(out.at(16, 10) == 200);
   CHECK(out.at(31, 23) == 200);
+}
+
+TEST_CASE("Median filter: each pixel is the middle of its sorted window, edges clamped") {
+  std::uint64_t state = 7;
+  auto next_grey = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return std::uint8_t(state >> 56);
+  };
+  for (int radius = 1; radius <= kMaxMedianRadius; ++radius) {
+    INFO("radius " << radius);
+    Canvas canvas(23, 17);
+    // Noise, then a bright block and a ramp: the median walks far and back between pixels.
+    for (std::uint8_t& pixel : canvas.pixels) pixel = next_grey();
+    for (int y = 4; y < 12; ++y)
+      for (int x = 3; x < 9; ++x) canvas.at(x, y) = 250;
+    for (int x = 12; x < 23; ++x) canvas.at(x, 8) = std::uint8_t(x * 11);
+    Canvas out(23, 17);
+    median_filter(canvas.view(), radius, {out.pixels.data(), 23, 17, 23});
+    int wrong = 0;
+    for (int y = 0; y < 17; ++y)
+      for (int x = 0; x < 23; ++x) {
+        std::vector<std::uint8_t> window;
+        for (int dy = -radius; dy <= radius; ++dy)
+          for (int dx = -radius; dx <= radius; ++dx)
+            window.push_back(canvas.at(std::clamp(x + dx, 0, 22), std::clamp(y + dy, 0, 16)));
+        std::sort(window.begin(), window.end());
+        wrong += out.at(x, y) != window[window.size() / 2];
+      }
+    CHECK(wrong == 0);
+  }
 }
 
 TEST_CASE("Median radius out of range, or an unknown clean-up, is an invalid config") {
