@@ -1,5 +1,6 @@
 // Real part images nobody on the team drew: every grasp returned must be valid by the judge.
 #include <catch2/catch.hpp>
+#include <cstdio>
 #include <string>
 
 #include "planning_fixture.hpp"
