@@ -74,8 +74,8 @@ std::string plan_summary(const PlanRecord& record, double mm_per_px) {
                   r.part.area_px, r.part.centroid.x, r.part.centroid.y, r.part.threshold,
                   r.part.part_darker ? "darker" : "brighter", r.part.parts_in_view);
     if (r.part.median_radius > 0)
-      out += format("noise   %u specks: cleaned with a %dx%d median first\n", r.part.specks,
-                    2 * r.part.median_radius + 1, 2 * r.part.median_radius + 1);
+      out += format("noise   cleaned with a %dx%d median first, %u specks left\n",
+                    2 * r.part.median_radius + 1, 2 * r.part.median_radius + 1, r.part.specks);
     if (r.part.rank > 0)
       out += format("choice  part %d of %d in order: the %d before it had no grasp\n",
                     r.part.rank + 1, r.part.parts_in_order, r.part.rank);

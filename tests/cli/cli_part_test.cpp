@@ -229,6 +229,22 @@ TEST_CASE("batch --part all --csv: one row a part, numbered in order", "[cli][pa
   CHECK(ok == 23);
 }
 
+TEST_CASE("a noisy photo: auto cleans it and says so, off leaves it too noisy to segment",
+          "[cli][part]") {
+  ScratchDir dir;
+  const std::string image = data("noisy/hammer-11-gauss40.pgm");
+  const CliRun cleaned = run_cli({"plan", image, "--json"}, dir);
+  CHECK(cleaned.status == 0);
+  CHECK(cleaned.out.find("\"median_radius\":2") != std::string::npos);
+  const CliRun summary = run_cli({"plan", image}, dir);
+  CHECK(summary.out.find("noise   cleaned with a 5x5 median first") != std::string::npos);
+  const CliRun plain = run_cli({"plan", image, "--median", "off", "--json"}, dir);
+  CHECK(plain.status == 1);
+  CHECK(plain.out.find("\"detail\":\"runs_full\"") != std::string::npos);
+  const CliRun clean = run_cli({"plan", data("images/mpeg7/truck-01.pgm"), "--json"}, dir);
+  CHECK(clean.out.find("\"median_radius\":0") != std::string::npos);
+}
+
 TEST_CASE("option --median auto|off|R: anything else one line naming it, exit 2", "[cli][part]") {
   ScratchDir dir;
   const std::string image = two_bars(dir);
