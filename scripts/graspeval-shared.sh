@@ -12,7 +12,9 @@
 # Writes OUT_DIR/plans.jsonl (quadgrasp batch --jsonl), OUT_DIR/checks.tsv and
 # OUT_DIR/cornell.tsv, prints graspeval's per-folder table and the Cornell rectangle metric.
 # QUADGRASP_PLAN_OPTIONS (unquoted words) go to every batch: how the cost was tuned
-# (docs/algorithm.md). Needs the host build ($HOST_BUILD_DIR) and Debian's python3-numpy and
+# (docs/algorithm.md). GRASPEVAL_ORACLE names the exhaustive search's results, for the
+# "validity where a grasp exists" column (once, about 12 minutes on one core here:
+# graspeval.py batch-optimum DIRS... --params params.tsv --out build/oracle.tsv). Needs the host build ($HOST_BUILD_DIR) and Debian's python3-numpy and
 # python3-scipy.
 set -eu
 . scripts/lib.sh
@@ -36,6 +38,7 @@ tail -n +2 "$params" | while IFS=$'\t' read -r folder opening width depth mu; do
   echo "$folder (gripper $opening/$width/$depth px, mu $mu): $(head -1 "$out/$folder.batch.txt")"
   cat "$out/$folder.jsonl" >> "$out/plans.jsonl"
 done
-/usr/bin/python3 "$checker" batch-check "$out/plans.jsonl" --params "$params" --out "$out/checks.tsv"
+/usr/bin/python3 "$checker" batch-check "$out/plans.jsonl" --params "$params" \
+  ${GRASPEVAL_ORACLE:+--oracle "$GRASPEVAL_ORACLE"} --out "$out/checks.tsv"
 /usr/bin/python3 "$checker" summarize "$out/checks.tsv" --title "quadgrasp on $shared/data"
 /usr/bin/python3 "$checker" cornell-score "$out/plans.jsonl" --params "$params" --out "$out/cornell.tsv"
