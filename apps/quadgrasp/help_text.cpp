@@ -13,17 +13,19 @@ namespace quadgrasp::cli {
   "  --threshold V|otsu  fixed grey threshold 0..254, or Otsu's (default otsu)\n"              \
   "  --polarity P        auto (from the frame border), brighter or darker part (default auto)\n" \
   "  --min-area PX       smallest part in px; smaller specks are ignored (default 10)\n"      \
-  "  --median R          median clean-up of a noisy photo before the threshold, radius\n"     \
-  "                      0..3 ((2R+1)^2 window; 2 = 5x5), 0 = off (default 0)\n"              \
+  "  --median auto|off|R median clean-up of a noisy photo before the threshold: auto\n"     \
+  "                      a 5x5 median only when the frame looks noisy (many specks),\n"     \
+  "                      off, or R = 1..3 on every frame ((2R+1)^2 window; 0 = off)\n"     \
+  "                      (default auto)\n"                                                   \
   "  --part largest|all|nearest X,Y  the part to plan: the largest wholly in view, every\n" \
   "                      part as well (all), or the one nearest the pixel X,Y (default\n"     \
   "                      largest)\n"                                                           \
   "  --roi X,Y,W,H       choose only parts with a pixel in this rectangle (default: frame)\n" \
   "  --part-fallbacks N  parts after the chosen one tried when it has no grasp, 0..3\n"       \
   "                      (default 3)\n"                                                        \
-  "  --bound X           upper bound on an acceptable cost (default 0.7)\n"                    \
+  "  --bound X           upper bound on an acceptable cost (default 0.8)\n"                    \
   "  --weights a,b,c     cost weights of curvature, parallelism, centre distance\n"            \
-  "                      (default 0.35,0.35,0.30)\n"                                           \
+  "                      (default 0.45,0.40,0.15)\n"                                           \
   "  --max-level N       deepest quadtree level searched, 1..12 (default 10)\n"                \
   "  --alternatives K    runner-up grasps to report, 0..4 (default 4)\n"                       \
   "  --exhaustive        try every boundary pixel instead of the quadtree (slow reference)\n"  \

@@ -1,8 +1,10 @@
 // Noisy photos: a small part in a large frame under Gaussian noise, with and without the median
 // clean-up. The noise is generated here, deterministically, so the test needs no image file.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "planning_fixture.hpp"
 #include "quadgrasp/median_filter.hpp"
@@ -33,20 +35,24 @@ Canvas noisy_part(double sigma, std::uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE("Noisy part: sigma 40 defeats the plain threshold, a 5x5 median plans it") {
+TEST_CASE("Noisy part: sigma 40 defeats the plain threshold, the default's median plans it") {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     INFO("seed " << seed);
     const Canvas canvas = noisy_part(40.0, seed);
-    const PlanResult plain = plan_on(canvas);
-    CHECK(plain.status != Status::Ok);
-    PlannerConfig config;
-    config.segmentation.median_radius = 2;
-    const PlanResult cleaned = plan_on(canvas, config);
-    REQUIRE(cleaned.status == Status::Ok);
-    CHECK(std::abs(cleaned.part.centroid.x - 300.0f) < 3.0f);
-    CHECK(std::abs(cleaned.part.centroid.y - 260.0f) < 3.0f);
-    CHECK(std::abs(double(cleaned.part.area_px) - 140.0 * 80.0) < 0.05 * 140.0 * 80.0);
-    CHECK(cleaned.grasp.width_px <= grasp_opening_limit_px(config.gripper));
+    PlannerConfig plain;
+    plain.segmentation.cleanup = NoiseCleanup::Off;
+    CHECK(plan_on(canvas, plain).status != Status::Ok);
+    PlannerConfig always;
+    always.segmentation.cleanup = NoiseCleanup::Always;
+    for (const PlannerConfig& config : {PlannerConfig{}, always}) {
+      const PlanResult cleaned = plan_on(canvas, config);
+      REQUIRE(cleaned.status == Status::Ok);
+      CHECK(cleaned.part.median_radius == 2);
+      CHECK(std::abs(cleaned.part.centroid.x - 300.0f) < 3.0f);
+      CHECK(std::abs(cleaned.part.centroid.y - 260.0f) < 3.0f);
+      CHECK(std::abs(double(cleaned.part.area_px) - 140.0 * 80.0) < 0.05 * 140.0 * 80.0);
+      CHECK(cleaned.grasp.width_px <= grasp_opening_limit_px(config.gripper));
+    }
   }
 }
 
@@ -64,10 +70,46 @@ TEST_CASE("Median filter: a flat frame stays flat, a lone speck disappears, edge
   CHECK(out.at(31, 23) == 200);
 }
 
-TEST_CASE("Median radius out of range is an invalid config") {
+TEST_CASE("Median filter: each pixel is the middle of its sorted window, edges clamped") {
+  std::uint64_t state = 7;
+  auto next_grey = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return std::uint8_t(state >> 56);
+  };
+  for (int radius = 1; radius <= kMaxMedianRadius; ++radius) {
+    INFO("radius " << radius);
+    Canvas canvas(23, 17);
+    // Noise, then a bright block and a ramp: the median walks far and back between pixels.
+    for (std::uint8_t& pixel : canvas.pixels) pixel = next_grey();
+    for (int y = 4; y < 12; ++y)
+      for (int x = 3; x < 9; ++x) canvas.at(x, y) = 250;
+    for (int x = 12; x < 23; ++x) canvas.at(x, 8) = std::uint8_t(x * 11);
+    Canvas out(23, 17);
+    median_filter(canvas.view(), radius, {out.pixels.data(), 23, 17, 23});
+    int wrong = 0;
+    for (int y = 0; y < 17; ++y)
+      for (int x = 0; x < 23; ++x) {
+        std::vector<std::uint8_t> window;
+        for (int dy = -radius; dy <= radius; ++dy)
+          for (int dx = -radius; dx <= radius; ++dx)
+            window.push_back(canvas.at(std::clamp(x + dx, 0, 22), std::clamp(y + dy, 0, 16)));
+        std::sort(window.begin(), window.end());
+        wrong += out.at(x, y) != window[window.size() / 2];
+      }
+    CHECK(wrong == 0);
+  }
+}
+
+TEST_CASE("Median radius out of range, or an unknown clean-up, is an invalid config") {
+  for (int radius : {-1, 0, kMaxMedianRadius + 1}) {
+    PlannerConfig config;
+    config.segmentation.median_radius = radius;
+    CHECK(validate(config) == Status::InvalidConfig);
+  }
   PlannerConfig config;
-  config.segmentation.median_radius = kMaxMedianRadius + 1;
+  config.segmentation.cleanup = static_cast<NoiseCleanup>(3);
   CHECK(validate(config) == Status::InvalidConfig);
-  config.segmentation.median_radius = -1;
-  CHECK(validate(config) == Status::InvalidConfig);
+  config.segmentation.cleanup = NoiseCleanup::Always;
+  config.segmentation.median_radius = kMaxMedianRadius;
+  CHECK(validate(config) == Status::Ok);
 }
