@@ -23,22 +23,13 @@ using fuzz::require;
 
 const std::string kName = "fuzz.cal";
 
-struct Parsed {
-  bool ok = false;
-  calibration::PlaneMap map;
-  std::string error;
-};
+using Parsed = fuzz::Parsed<calibration::PlaneMap>;
 
 Parsed parse(const char* data, std::size_t size) {
-  Parsed parsed;
-  try {
-    parsed.map = parse_calibration(parse_config_lines(split_bounded_lines(kName, data, size), kName), kName);
-    parsed.ok = true;
-  } catch (const CliError& e) {
-    require(e.status == kExitBadInput);
-    parsed.error = e.what();
-  }
-  return parsed;
+  const auto read = [](const char* text, std::size_t n) {
+    return parse_calibration(parse_config_lines(split_bounded_lines(kName, text, n), kName), kName);
+  };
+  return fuzz::parse_with(read, data, size);
 }
 
 bool same(const calibration::PlaneMap& a, const calibration::PlaneMap& b) {
@@ -49,21 +40,16 @@ bool same(const calibration::PlaneMap& a, const calibration::PlaneMap& b) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const char* text = reinterpret_cast<const char*>(data);
-  const Parsed first = parse(text, size);
-  const Parsed second = parse(text, size);
-  require(first.ok == second.ok && first.error == second.error);
-  if (!first.ok) {
-    fuzz::require_error_line(first.error, kName);
-    return 0;
-  }
-  require(same(first.map, second.map));
-  const double* h = first.map.h;
+  const auto [first, second] = fuzz::parse_twice(parse, text, size, kName);
+  if (!first.ok) return 0;
+  require(same(first.value, second.value));
+  const double* h = first.value.h;
   for (int i = 0; i < 9; ++i) require(std::isfinite(h[i]));
-  if (first.map.model == calibration::Model::Affine)
+  if (first.value.model == calibration::Model::Affine)
     require(h[6] == 0.0 && h[7] == 0.0 && h[8] == 1.0);
   require(!(h[6] == 0.0 && h[7] == 0.0 && h[8] == 0.0));
-  const std::string written = calibration_text(first.map, "# written back\n");
+  const std::string written = calibration_text(first.value, "# written back\n");
   const Parsed again = parse(written.data(), written.size());
-  require(again.ok && same(again.map, first.map));
+  require(again.ok && same(again.value, first.value));
   return 0;
 }

@@ -25,22 +25,13 @@ using fuzz::require;
 
 const std::string kName = "fuzz.conf";
 
-struct Parsed {
-  bool ok = false;
-  std::vector<Setting> settings;
-  std::string error;
-};
+using Parsed = fuzz::Parsed<std::vector<Setting>>;
 
-Parsed parse(const std::string& name, const char* data, std::size_t size) {
-  Parsed parsed;
-  try {
-    parsed.settings = parse_config_lines(split_bounded_lines(name, data, size), name);
-    parsed.ok = true;
-  } catch (const CliError& e) {
-    require(e.status == kExitBadInput);
-    parsed.error = e.what();
-  }
-  return parsed;
+Parsed parse(const char* data, std::size_t size) {
+  const auto read = [](const char* text, std::size_t n) {
+    return parse_config_lines(split_bounded_lines(kName, text, n), kName);
+  };
+  return fuzz::parse_with(read, data, size);
 }
 
 bool trimmed(const std::string& text) {
@@ -66,11 +57,11 @@ void require_well_formed(const std::vector<Setting>& settings) {
 void require_round_trip(const std::vector<Setting>& settings) {
   std::string text;
   for (const Setting& s : settings) text += s.key + " = " + s.value + "\n";
-  const Parsed again = parse(kName, text.data(), text.size());
-  require(again.ok && again.settings.size() == settings.size());
+  const Parsed again = parse(text.data(), text.size());
+  require(again.ok && again.value.size() == settings.size());
   for (std::size_t i = 0; i < settings.size(); ++i) {
-    require(again.settings[i].key == settings[i].key);
-    require(again.settings[i].value == settings[i].value);
+    require(again.value[i].key == settings[i].key);
+    require(again.value[i].value == settings[i].value);
   }
 }
 
@@ -110,16 +101,11 @@ void require_settings_in_range(const std::vector<Setting>& settings) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const char* text = reinterpret_cast<const char*>(data);
-  const Parsed first = parse(kName, text, size);
-  const Parsed second = parse(kName, text, size);
-  require(first.ok == second.ok && first.error == second.error);
-  if (!first.ok) {
-    fuzz::require_error_line(first.error, kName);
-    return 0;
-  }
-  require(first.settings.size() == second.settings.size());
-  require_well_formed(first.settings);
-  require_round_trip(first.settings);
-  require_settings_in_range(first.settings);
+  const auto [first, second] = fuzz::parse_twice(parse, text, size, kName);
+  if (!first.ok) return 0;
+  require(first.value.size() == second.value.size());
+  require_well_formed(first.value);
+  require_round_trip(first.value);
+  require_settings_in_range(first.value);
   return 0;
 }

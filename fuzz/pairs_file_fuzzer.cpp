@@ -27,22 +27,13 @@ using fuzz::require;
 
 const std::string kName = "fuzz.pairs";
 
-struct Parsed {
-  bool ok = false;
-  std::vector<calibration::PointPair> pairs;
-  std::string error;
-};
+using Parsed = fuzz::Parsed<std::vector<calibration::PointPair>>;
 
 Parsed parse(const char* data, std::size_t size) {
-  Parsed parsed;
-  try {
-    parsed.pairs = parse_pairs(split_bounded_lines(kName, data, size), kName);
-    parsed.ok = true;
-  } catch (const CliError& e) {
-    require(e.status == kExitBadInput);
-    parsed.error = e.what();
-  }
-  return parsed;
+  const auto read = [](const char* text, std::size_t n) {
+    return parse_pairs(split_bounded_lines(kName, text, n), kName);
+  };
+  return fuzz::parse_with(read, data, size);
 }
 
 bool in_range(double v) { return std::isfinite(v) && std::fabs(v) <= kLargestSetting; }
@@ -74,21 +65,16 @@ void require_fit_round_trips(calibration::Model model,
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const char* text = reinterpret_cast<const char*>(data);
-  const Parsed first = parse(text, size);
-  const Parsed second = parse(text, size);
-  require(first.ok == second.ok && first.error == second.error);
-  if (!first.ok) {
-    fuzz::require_error_line(first.error, kName);
-    return 0;
-  }
-  require(first.pairs.size() == second.pairs.size());
-  require(first.pairs.size() <= std::size_t(calibration::kMaxPairs));
-  for (std::size_t i = 0; i < first.pairs.size(); ++i) {
-    const calibration::PointPair& p = first.pairs[i];
+  const auto [first, second] = fuzz::parse_twice(parse, text, size, kName);
+  if (!first.ok) return 0;
+  require(first.value.size() == second.value.size());
+  require(first.value.size() <= std::size_t(calibration::kMaxPairs));
+  for (std::size_t i = 0; i < first.value.size(); ++i) {
+    const calibration::PointPair& p = first.value[i];
     require(in_range(p.u) && in_range(p.v) && in_range(p.x) && in_range(p.y));
-    require(std::memcmp(&p, &second.pairs[i], sizeof p) == 0);
+    require(std::memcmp(&p, &second.value[i], sizeof p) == 0);
   }
-  require_fit_round_trips(calibration::Model::Affine, first.pairs);
-  require_fit_round_trips(calibration::Model::Homography, first.pairs);
+  require_fit_round_trips(calibration::Model::Affine, first.value);
+  require_fit_round_trips(calibration::Model::Homography, first.value);
   return 0;
 }
