@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "byte_lanes.hpp"
 #include "quadgrasp/search_limits.hpp"
 #include "quadgrasp/segmentation.hpp"
 
@@ -35,12 +36,7 @@ void narrow_to_slab(const Slab& slab, float y, float& x_low, float& x_high) {
   if (b < x_high) x_high = b;
 }
 
-// The high bit of each byte of `word` that is not 0: exact per byte, no carry between bytes.
-std::uint64_t nonzero_bytes(std::uint64_t word) {
-  static_assert(kMaskBackground == 0, "a finger hits every mask byte that is not 0");
-  constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7Full, kHigh = 0x8080808080808080ull;
-  return (((word & kLow7) + kLow7) | word) & kHigh;
-}
+static_assert(kMaskBackground == 0, "a finger hits every mask byte that is not 0");
 
 int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
   if (y < 0 || y >= mask.height) return x1 - x0 + 1;
@@ -52,8 +48,7 @@ int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
   for (; x + 8 <= x1 + 1; x += 8) {
     std::uint64_t eight;
     std::memcpy(&eight, row + x, sizeof eight);
-    // The eight 0/1 bytes summed by one multiply (popcount is a library call on baseline x86-64).
-    hits += static_cast<int>(((nonzero_bytes(eight) >> 7) * 0x0101010101010101ull) >> 56);
+    hits += lanes_set(nonzero_bytes(eight));
   }
   for (; x <= x1; ++x) hits += row[x] != kMaskBackground;
   return hits;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "byte_lanes.hpp"
 #include "quadgrasp/deterministic_math.hpp"
 
 namespace quadgrasp {
@@ -46,14 +47,9 @@ float axial_deviation(const BoundaryPixel* pixels, std::uint32_t count) {
 
 namespace {
 
-static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "byte k of a loaded word is bits 8k..8k+7");
-
-// The high bit of each byte of `word` that is neither 0 (outside) nor 255 (interior): the
-// boundary pixels among eight. Exact per byte: no carry crosses from one byte to the next.
+// The boundary pixels among eight: bytes neither 0 (outside) nor 255 (interior).
 std::uint64_t boundary_bytes(std::uint64_t word) {
-  constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7Full, kHigh = 0x8080808080808080ull;
-  const auto nonzero = [](std::uint64_t v) { return ((v & kLow7) + kLow7) | v; };
-  return nonzero(word) & nonzero(~word) & kHigh;
+  return nonzero_bytes(word) & nonzero_bytes(~word);
 }
 
 }  // namespace
@@ -77,7 +73,7 @@ float local_orientation_spread(const ImageView& boundary_image, int cx, int cy, 
       std::uint64_t eight;
       std::memcpy(&eight, row + x, sizeof eight);
       for (std::uint64_t found = boundary_bytes(eight); found; found &= found - 1)
-        add(row[x + __builtin_ctzll(found) / 8]);
+        add(row[x + lowest_lane(found)]);
     }
     for (; x <= x1; ++x)
       if (row[x] != 0 && row[x] != 255) add(row[x]);

@@ -1,0 +1,26 @@
+#pragma once
+// Eight bytes of an image row tested at once in a 64-bit word (loaded with memcpy): the high bit
+// of each byte lane says the byte is not 0. Exact per byte: no carry crosses between lanes.
+#include <cstdint>
+
+namespace quadgrasp {
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "lane k of a loaded word is byte k");
+
+constexpr std::uint64_t kLaneHighBits = 0x8080808080808080ull;
+
+inline std::uint64_t nonzero_bytes(std::uint64_t word) {
+  constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7Full;
+  return (((word & kLow7) + kLow7) | word) & kLaneHighBits;
+}
+
+// How many lanes of a nonzero_bytes() result are set, by one multiply (popcount is a library
+// call on baseline x86-64 and on the Cortex-M7).
+inline int lanes_set(std::uint64_t high_bits) {
+  return static_cast<int>(((high_bits >> 7) * 0x0101010101010101ull) >> 56);
+}
+
+// The byte index of the lowest set lane.
+inline int lowest_lane(std::uint64_t high_bits) { return __builtin_ctzll(high_bits) / 8; }
+
+}  // namespace quadgrasp
