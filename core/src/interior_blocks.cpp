@@ -58,8 +58,8 @@ class BlockGrid {
 }  // namespace
 
 void clear_interior_blocks(int frame_height, InteriorBlocks& blocks) {
-  blocks.rows = (frame_height + kSide - 1) / kSide;
-  std::memset(blocks.depths, 0, sizeof blocks.depths[0] * std::size_t(blocks.rows));
+  const int rows = (frame_height + kSide - 1) / kSide;
+  std::memset(blocks.depths, 0, sizeof blocks.depths[0] * std::size_t(rows));
 }
 
 void mark_interior_blocks(const ImageView& image, const PartSummary& part,

@@ -21,7 +21,6 @@ struct InteriorBlocks {
   // 0 when any of its pixels is not 255; d > 0 when every block within d - 1 blocks of it, in
   // both directions, is wholly interior (d = kMaxDepth: at least that deep).
   std::uint8_t depths[kRows][(kColumns + 1) / 2];
-  int rows = 0;  // block rows of the frame they were marked for
 
   // (x, y): a pixel of that frame.
   int depth(int x, int y) const {
