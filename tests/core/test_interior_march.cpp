@@ -18,10 +18,6 @@ namespace {
 const char* const kImages[] = {"hammer-11", "horseshoe-11", "airplane-01", "car-01",
                                "human-10",  "coin-07",      "pcd0118"};
 
-Canvas silhouette(const char* name) {
-  return read_test_pgm(std::string(QUADGRASP_TEST_DATA) + "/silhouettes/" + name + ".pgm");
-}
-
 // The workspace left by a plan of the image, with its interior marked.
 Workspace& prepared(const Canvas& image) {
   const PlanResult planned = plan_on(image);
@@ -57,7 +53,7 @@ int depth_by_definition(const ImageView& image, int bx, int by) {
 TEST_CASE("interior block depths are the chessboard distance to the nearest block with a non-255 pixel") {
   int deep = 0;
   for (const char* name : kImages) {
-    const Canvas image = silhouette(name);
+    const Canvas image = read_silhouette(name);
     const Workspace& ws = prepared(image);
     const ImageView encoded = ws.boundary_image();
     for (int by = 0; by * InteriorBlocks::kSide < encoded.height; ++by)
@@ -78,7 +74,7 @@ TEST_CASE("the march with interior blocks finds bit for bit the contacts of the 
   const float opening = 600.0f;
   long compared = 0;
   for (const char* name : kImages) {
-    const Canvas image = silhouette(name);
+    const Canvas image = read_silhouette(name);
     const Workspace& ws = prepared(image);
     const ImageView encoded = ws.boundary_image();
     for (std::uint32_t i = 0; i < ws.boundary.count; ++i) {

@@ -39,8 +39,7 @@ TEST_CASE("the local spread around every boundary pixel of real images matches i
   const char* const images[] = {"hammer-11", "horseshoe-11", "airplane-01", "pcd0118"};
   long compared = 0;
   for (const char* name : images) {
-    const Canvas image =
-        read_test_pgm(std::string(QUADGRASP_TEST_DATA) + "/silhouettes/" + name + ".pgm");
+    const Canvas image = read_silhouette(name);
     plan_on(image);
     const Workspace& ws = shared_workspace();
     const ImageView encoded = ws.boundary_image();

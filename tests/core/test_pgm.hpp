@@ -21,4 +21,9 @@ inline Canvas read_test_pgm(const std::string& path) {
   return canvas;
 }
 
+// One of the real silhouettes the repository carries (tests/data/silhouettes/NAME.pgm).
+inline Canvas read_silhouette(const std::string& name) {
+  return read_test_pgm(std::string(QUADGRASP_TEST_DATA) + "/silhouettes/" + name + ".pgm");
+}
+
 }  // namespace quadgrasp::test

@@ -36,8 +36,7 @@ TEST_CASE("grasps on real silhouettes and photos are physically valid") {
   int grasped = 0;
   for (const Case& c : cases) {
     CAPTURE(c.file);
-    const Canvas image = read_test_pgm(std::string(QUADGRASP_TEST_DATA) + "/silhouettes/" +
-                                       c.file + ".pgm");
+    const Canvas image = read_silhouette(c.file);
     PlannerConfig config;
     config.gripper = c.gripper;
     const PlanResult r = plan_on(image, config);
