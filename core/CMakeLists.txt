@@ -7,6 +7,8 @@ set(QUADGRASP_CORE_SOURCES
   src/segmentation.cpp
   src/part_selection.cpp
   src/median_filter.cpp
+  src/median_sliding_histogram.cpp
+  src/median_sorting_network.cpp
   src/surface_normal.cpp
   src/boundary_image.cpp
   src/interior_blocks.cpp

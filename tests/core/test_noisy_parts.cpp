@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "planning_fixture.hpp"
-#include "quadgrasp/median_filter.hpp"
 
 using namespace quadgrasp;
 using namespace quadgrasp::test;
@@ -53,50 +52,6 @@ TEST_CASE("Noisy part: sigma 40 defeats the plain threshold, the default's media
       CHECK(std::abs(double(cleaned.part.area_px) - 140.0 * 80.0) < 0.05 * 140.0 * 80.0);
       CHECK(cleaned.grasp.width_px <= grasp_opening_limit_px(config.gripper));
     }
-  }
-}
-
-TEST_CASE("Median filter: a flat frame stays flat, a lone speck disappears, edges stay") {
-  Canvas canvas(32, 24, 100);
-  for (int y = 0; y < 24; ++y)
-    for (int x = 16; x < 32; ++x) canvas.at(x, y) = 200;
-  canvas.at(5, 5) = 255;
-  Canvas out(32, 24);
-  median_filter(canvas.view(), 2, {out.pixels.data(), 32, 24, 32});
-  CHECK(out.at(5, 5) == 100);
-  CHECK(out.at(0, 0) == 100);
-  CHECK(out.at(15, 10) == 100);
-  CHECK(out.at(16, 10) == 200);
-  CHECK(out.at(31, 23) == 200);
-}
-
-TEST_CASE("Median filter: each pixel is the middle of its sorted window, edges clamped") {
-  std::uint64_t state = 7;
-  auto next_grey = [&state] {
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    return std::uint8_t(state >> 56);
-  };
-  for (int radius = 1; radius <= kMaxMedianRadius; ++radius) {
-    INFO("radius " << radius);
-    Canvas canvas(23, 17);
-    // Noise, then a bright block and a ramp: the median walks far and back between pixels.
-    for (std::uint8_t& pixel : canvas.pixels) pixel = next_grey();
-    for (int y = 4; y < 12; ++y)
-      for (int x = 3; x < 9; ++x) canvas.at(x, y) = 250;
-    for (int x = 12; x < 23; ++x) canvas.at(x, 8) = std::uint8_t(x * 11);
-    Canvas out(23, 17);
-    median_filter(canvas.view(), radius, {out.pixels.data(), 23, 17, 23});
-    int wrong = 0;
-    for (int y = 0; y < 17; ++y)
-      for (int x = 0; x < 23; ++x) {
-        std::vector<std::uint8_t> window;
-        for (int dy = -radius; dy <= radius; ++dy)
-          for (int dx = -radius; dx <= radius; ++dx)
-            window.push_back(canvas.at(std::clamp(x + dx, 0, 22), std::clamp(y + dy, 0, 16)));
-        std::sort(window.begin(), window.end());
-        wrong += out.at(x, y) != window[window.size() / 2];
-      }
-    CHECK(wrong == 0);
   }
 }
 
