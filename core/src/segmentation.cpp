@@ -212,16 +212,16 @@ Classifier narrowed_to_part_side(const std::uint32_t histogram[256], Classifier 
   return c;
 }
 
-// Background runs of every row, 4-connected, with those reachable from the frame border joined
-// to the virtual run 0. False when the runs do not fit the table.
-bool label_background(const ImageView& image, Classifier c, const UniformRows& uniform,
-                      RunTable& bg) {
+// The background runs of every row, unjoined. False when they do not fit the table: a noisy
+// frame is then refused before any union-find work is spent on it.
+bool collect_background_runs(const ImageView& image, Classifier c, const UniformRows& uniform,
+                             RunTable& bg) {
   bg.count = 0;
   push_run(bg, 0, 0);  // the virtual "outside" run
-  const int w = image.width, h = image.height;
+  const int w = image.width;
   std::uint8_t classes[kMaxWidth + 64];
   bool fits = true;
-  for (int y = 0; y < h; ++y) {
+  for (int y = 0; y < image.height; ++y) {
     bg.row_begin[y] = bg.count;
     if (uniform.has(y)) {
       const std::uint8_t v = image.row(y)[0];
@@ -232,7 +232,19 @@ bool label_background(const ImageView& image, Classifier c, const UniformRows& u
       background_runs(classes, w, [&](int x0, int x1) { fits &= push_run(bg, x0, x1); });
     }
     if (!fits) return false;
-    bg.row_begin[y + 1] = bg.count;
+  }
+  bg.row_begin[image.height] = bg.count;
+  return true;
+}
+
+// Background runs of every row, 4-connected, with those reachable from the frame border joined
+// to the virtual run 0. Every set's root is its smallest run, so joining after all rows are
+// collected gives the sets that joining row by row would. False when the runs do not fit.
+bool label_background(const ImageView& image, Classifier c, const UniformRows& uniform,
+                      RunTable& bg) {
+  if (!collect_background_runs(image, c, uniform, bg)) return false;
+  const int w = image.width, h = image.height;
+  for (int y = 0; y < h; ++y) {
     for (std::uint32_t r = bg.row_begin[y]; r < bg.row_begin[y + 1]; ++r) {
       const Run& run = bg.runs[r];
       if (y == 0 || y == h - 1 || run.x0 == 0 || run.x1 == w) unite(bg.runs, 0, r);
