@@ -6,7 +6,6 @@
 #include "quadgrasp/search_limits.hpp"
 
 namespace quadgrasp {
-long g_iters=0, g_calls=0, g_jumps=0; bool g_noblocks=false;
 namespace {
 
 constexpr float kSegmentSampleStep = 0.5f;  // px, as the independent checker samples
