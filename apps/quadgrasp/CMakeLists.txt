@@ -28,6 +28,7 @@ add_executable(quadgrasp
   csv_output.cpp
   camera_options.cpp
   plan_command.cpp
+  stop_signals.cpp
   watch_command.cpp
   batch_command.cpp
   pick_command.cpp

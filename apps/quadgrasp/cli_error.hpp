@@ -14,6 +14,12 @@ enum ExitStatus : int {
   kExitGripper = 3,    // pick: the gripper faulted or the grasp failed
 };
 
+// pick stopped by SIGINT or SIGTERM: 128 + the signal's number (130, 143), as a shell reports
+// a program the signal ended, so a supervisor reads the same status whether or not the
+// program had the chance to stop the gripper first.
+constexpr int kExitInterruptedBase = 128;
+inline int interrupted_exit_status(int signal_number) { return kExitInterruptedBase + signal_number; }
+
 struct CliError : std::runtime_error {
   explicit CliError(const std::string& message, int exit_status = kExitBadInput)
       : std::runtime_error(message), status(exit_status) {}

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli_error.hpp"
+#include "stop_signals.hpp"
 
 namespace quadgrasp::cli {
 
@@ -24,7 +25,13 @@ PickReport run_pick_sequence(hal::Gripper& gripper, const PickJob& job, const Fi
       report.failed_step = std::string(step.name) + " refused";
       break;
     }
-    if (!finish(kActionLimitMs)) {
+    const ActionEnd end = finish(kActionLimitMs, 0);
+    if (end == ActionEnd::Interrupted) {
+      finish(kStopLimitMs, kIgnoreSignals);
+      report.interrupted_step = step.name;
+      break;
+    }
+    if (end == ActionEnd::Overran) {
       gripper.stop();
       report.failed_step = std::string(step.name) + " did not finish within " + std::to_string(kActionLimitMs / 1000) + " s";
       break;
@@ -38,9 +45,14 @@ PickReport run_pick_sequence(hal::Gripper& gripper, const PickJob& job, const Fi
   return report;
 }
 
-int print_pick_report(const PickReport& report, const std::vector<std::string>& log) {
+int print_pick_report(const PickReport& report, const std::vector<std::string>& log, int stop_signal) {
   for (const std::string& line : log) std::printf("  %s\n", line.c_str());
   const hal::GripperState& s = report.state;
+  if (!report.interrupted_step.empty()) {
+    std::printf("result      interrupted: %s stopped at %.3f mm (%s)\n", report.interrupted_step.c_str(),
+                s.width_mm, stop_signal_name(stop_signal));
+    return interrupted_exit_status(stop_signal);
+  }
   if (!report.failed_step.empty() || s.fault != hal::GripperFault::None) {
     std::printf("result      fault: %s (%s)\n",
                 report.failed_step.empty() ? "gripper" : report.failed_step.c_str(),

@@ -1,6 +1,5 @@
 // quadgrasp watch --camera /dev/videoN [options]: plans every frame of a live camera and prints
 // one line a frame (status, grasp, latency from capture to plan) until --frames N or SIGINT.
-#include <csignal>
 #include <cstdio>
 #include <string>
 
@@ -12,6 +11,7 @@
 #include "help_text.hpp"
 #include "json_output.hpp"
 #include "plan_outcome.hpp"
+#include "stop_signals.hpp"
 
 namespace quadgrasp::cli {
 namespace {
@@ -50,31 +50,6 @@ bool parse(const std::vector<std::string>& words, WatchCommand& command) {
   if (!command.overlay.empty() && !command.overlay_every) command.overlay_every = 1;
   return true;
 }
-
-volatile std::sig_atomic_t stop_requested = 0;
-void request_stop(int) { stop_requested = 1; }
-
-// SIGINT and SIGTERM end the watch after the frame in hand; without SA_RESTART a signal also
-// ends the camera's wait at once.
-class StopOnSignal {
- public:
-  StopOnSignal() {
-    stop_requested = 0;
-    struct sigaction action {};
-    action.sa_handler = request_stop;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previous_int_);
-    sigaction(SIGTERM, &action, &previous_term_);
-  }
-  ~StopOnSignal() {
-    sigaction(SIGINT, &previous_int_, nullptr);
-    sigaction(SIGTERM, &previous_term_, nullptr);
-  }
-
- private:
-  struct sigaction previous_int_ {};
-  struct sigaction previous_term_ {};
-};
 
 std::string frame_text(long number, const PlanRecord& record, double latency_ms) {
   char line[384];
@@ -144,13 +119,14 @@ int run_watch(const std::vector<std::string>& words) {
   v4l2::V4l2Camera camera;
   command.camera.open(camera);
   FramePlanner planner;
+  // SIGINT and SIGTERM end the watch after the frame in hand, or at once during the wait.
   const StopOnSignal stop_on_signal;
   Tally tally;
   PlanRecord record;
   int exit_status = kExitGrasp;
-  while (!stop_requested && (command.frames == 0 || tally.frames < command.frames)) {
+  while (stop_signals_received() == 0 && (command.frames == 0 || tally.frames < command.frames)) {
     planner.plan_next(camera, command.camera.device, settings, record, command.camera.timeout_ms);
-    if (stop_requested && !record.read) break;  // the signal ended the wait: no frame to report
+    if (stop_signals_received() > 0 && !record.read) break;  // the signal ended the wait: no frame to report
     if (ends_the_watch(record.capture_status)) {
       std::fprintf(stderr, "quadgrasp: error: %s\n", record.read_error.c_str());
       exit_status = kExitBadInput;

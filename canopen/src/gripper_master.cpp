@@ -102,16 +102,23 @@ void GripperMaster::stop() {
   // A referenced, enabled drive halts and holds its position; in any other state (bring-up,
   // after a fault, never referenced) the configured safe-state command is sent.
   const bool holdable = state_.referenced && action_ != Action::BringUp;
-  begin(Action::Stop, Service::Safe);
-  if (holdable) {
-    safe_ = SafeStep::Halt;
-    safe_disable_ = false;
-    safe_diagnose_ = false;
-  } else {
-    state_.referenced = false;
-    start_safe_stop(true);
-    safe_diagnose_ = false;
+  if (!holdable) {
+    stop_safely();
+    return;
   }
+  begin(Action::Stop, Service::Safe);
+  safe_ = SafeStep::Halt;
+  safe_disable_ = false;
+  safe_diagnose_ = false;
+}
+
+void GripperMaster::stop_safely() {
+  if (action_ == Action::Safe) return;
+  if (state_.grasp == GraspOutcome::Pending) state_.grasp = GraspOutcome::Failed;
+  state_.referenced = false;
+  begin(Action::Stop, Service::Safe);
+  start_safe_stop(true);
+  safe_diagnose_ = false;
 }
 
 void GripperMaster::begin(Action action, Service service) {

@@ -24,6 +24,7 @@ if(TARGET quadgrasp_socketcan AND TARGET quadgrasp)
     test_pick_over_master.cpp
     ${pick_app}/pick_sequence.cpp
     ${pick_app}/pick_on_master.cpp
+    ${pick_app}/stop_signals.cpp
   )
   target_include_directories(pick_tests PRIVATE ${pick_app} ${CMAKE_CURRENT_SOURCE_DIR}/../socketcan
                              ${CMAKE_CURRENT_SOURCE_DIR}/../canopen)

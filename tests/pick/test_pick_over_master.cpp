@@ -24,7 +24,9 @@ cli::PickJob job_for(float part_mm) {
 }
 
 cli::FinishAction finish_on(BusBench& bench) {
-  return [&bench](std::uint32_t limit_ms) { return bench.run_until_idle(limit_ms) <= limit_ms; };
+  return [&bench](std::uint32_t limit_ms, int) {
+    return bench.run_until_idle(limit_ms) <= limit_ms ? cli::ActionEnd::Finished : cli::ActionEnd::Overran;
+  };
 }
 
 // The program has ended: only the drive runs, for `ms`; returns the frames it sent meanwhile.
@@ -95,7 +97,7 @@ TEST_CASE("pick ending with --on-exit hold: gripped, the drive stays enabled on 
   INFO(outcome.pick.failed_step << " / " << outcome.exit_error);
   REQUIRE(outcome.pick.state.gripped);
   CHECK(outcome.left);
-  CHECK(cli::print_can_pick(outcome) == 0);
+  CHECK(cli::print_can_pick(outcome, 0) == 0);
   // Told before our heartbeat stopped: no reaction to losing us, no watch on us.
   CHECK(std::count(bench.seen_by_sim.begin(), bench.seen_by_sim.end(), "60C#2B07600000000000") == 1);
   CHECK(std::count(bench.seen_by_sim.begin(), bench.seen_by_sim.end(), "60C#2316100100000000") == 1);
@@ -112,7 +114,7 @@ TEST_CASE("pick ending with --on-exit release: the jaws open to the release widt
   REQUIRE(outcome.pick.state.gripped);
   CHECK(outcome.left);
   CHECK(outcome.width_mm == Approx(45.0f).margin(0.01));
-  CHECK(cli::print_can_pick(outcome) == 0);
+  CHECK(cli::print_can_pick(outcome, 0) == 0);
   const std::vector<std::string> after = drive_alone(bench, kAfterExitMs);
   CHECK_FALSE(has_emcy(after));
   CHECK(bench.sim.drive_state() == DriveState::ReadyToSwitchOn);  // Shutdown: no torque
@@ -124,7 +126,7 @@ TEST_CASE("no part between the jaws: exit status 1, and the session is still lef
   const cli::CanPickOutcome outcome = pick_30mm(bench, exit_by(ExitPolicy::Release, 34.0f));
   CHECK(outcome.pick.state.grasp == hal::GraspOutcome::NoPart);
   CHECK(outcome.left);
-  CHECK(cli::print_can_pick(outcome) == 1);
+  CHECK(cli::print_can_pick(outcome, 0) == 1);
   drive_alone(bench, kAfterExitMs);
   CHECK(bench.sim.drive_state() == DriveState::ReadyToSwitchOn);
   CHECK(bench.sim.width_mm() == Approx(34.0f).margin(0.01));
@@ -136,5 +138,5 @@ TEST_CASE("a drive that faults during the close: exit status 3, the report names
   const cli::CanPickOutcome outcome = pick_30mm(bench, exit_by(ExitPolicy::Hold));
   CHECK(outcome.pick.failed_step == "open faulted");
   CHECK(outcome.pick.state.fault == hal::GripperFault::DeviceFault);
-  CHECK(cli::print_can_pick(outcome) == 3);
+  CHECK(cli::print_can_pick(outcome, 0) == 3);
 }

@@ -14,6 +14,7 @@ hal::GripperState wait_until_idle(canopen::GripperMaster& master, FdCanTransport
     std::uint64_t wait_us = master.wait_hint_us(now);
     if (now + wait_us > deadline) wait_us = deadline - now;
     transport.wait_readable(static_cast<std::uint32_t>(wait_us));
+    if (transport.interrupted()) return master.state();  // the caller's signal handler ran
   }
 }
 

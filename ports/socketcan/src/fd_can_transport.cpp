@@ -1,5 +1,6 @@
 // Frame I/O on a descriptor of struct can_frame records. Every wait is a poll() bounded by the
-// caller's deadline; EINTR restarts the wait with the time that is left.
+// caller's deadline. EINTR restarts a send's or receive's wait with the time that is left (a
+// frame is still due), but ends wait_readable() at once: its caller decides what a signal means.
 #include "quadgrasp/socketcan/fd_can_transport.hpp"
 
 #include <cerrno>
@@ -88,22 +89,27 @@ int FdCanTransport::release() {
   return fd;
 }
 
-bool FdCanTransport::wait(short events, std::uint32_t timeout_us, std::uint64_t start_us) {
+FdCanTransport::WaitEnd FdCanTransport::wait(short events, std::uint32_t timeout_us, std::uint64_t start_us,
+                                              bool end_on_signal) {
   for (;;) {
     const std::uint64_t elapsed = monotonic_us() - start_us;
-    if (elapsed >= timeout_us) return false;
+    if (elapsed >= timeout_us) return WaitEnd::Timeout;
     const std::uint64_t left_us = timeout_us - elapsed;
     pollfd p{fd_, events, 0};
     // poll() counts milliseconds: round up so a short deadline still waits.
     const int r = ::poll(&p, 1, static_cast<int>((left_us + 999) / 1000));
-    if (r > 0) return true;
-    if (r < 0 && errno != EINTR) return true;  // let the read or write report the error
+    if (r > 0) return WaitEnd::Ready;
+    if (r < 0 && errno == EINTR && end_on_signal) return WaitEnd::Interrupted;
+    if (r < 0 && errno != EINTR) return WaitEnd::Ready;  // let the read or write report the error
   }
 }
 
 bool FdCanTransport::wait_readable(std::uint32_t timeout_us) {
+  interrupted_ = false;
   if (fd_ < 0) return false;
-  return wait(POLLIN, timeout_us, monotonic_us());
+  const WaitEnd end = wait(POLLIN, timeout_us, monotonic_us(), true);
+  interrupted_ = end == WaitEnd::Interrupted;
+  return end == WaitEnd::Ready;
 }
 
 hal::TransportStatus FdCanTransport::send(const hal::CanFrame& frame, std::uint32_t timeout_us) {
@@ -125,7 +131,7 @@ hal::TransportStatus FdCanTransport::send(const hal::CanFrame& frame, std::uint3
       const timespec pause{0, 200000};
       nanosleep(&pause, nullptr);
       if (monotonic_us() - start >= timeout_us) return hal::TransportStatus::Timeout;
-    } else if (!wait(POLLOUT, timeout_us, start)) {
+    } else if (wait(POLLOUT, timeout_us, start, false) != WaitEnd::Ready) {
       return hal::TransportStatus::Timeout;
     }
   }
@@ -154,7 +160,7 @@ hal::TransportStatus FdCanTransport::receive(hal::CanFrame& frame, std::uint32_t
     if (errno == EINTR) continue;
     if (errno == ENETDOWN || errno == ENODEV || errno == ECONNRESET) return hal::TransportStatus::Closed;
     if (errno != EAGAIN && errno != EWOULDBLOCK) return hal::TransportStatus::IoError;
-    if (timeout_us == 0 || !wait(POLLIN, timeout_us, start)) return hal::TransportStatus::Timeout;
+    if (timeout_us == 0 || wait(POLLIN, timeout_us, start, false) != WaitEnd::Ready) return hal::TransportStatus::Timeout;
   }
 }
 

@@ -79,6 +79,11 @@ class GripperMaster final : public hal::Gripper {
   // (bring-up running, after a fault, never referenced) the configured safe-state command is
   // sent. Ignored while the master is already making the drive safe after a fault.
   void stop() override;
+  // Stops at once with the fault path's safe-state command (MasterConfig::safe_stop: quick
+  // stop by default), whatever the state, without reporting a fault: for an operator's
+  // interrupt. `referenced` is cleared, as after a fault: the drive obeys no set-point until
+  // reference(), and leave(Release) then only disables. Ignored while a fault is being made safe.
+  void stop_safely();
   // Ends the session on purpose, as an action (busy() until done; the result is in state()):
   //  Hold:    the jaws keep their position and grip force after the master goes away: the
   //           drive's heartbeat consumer (0x1016) is switched off and the abort-connection

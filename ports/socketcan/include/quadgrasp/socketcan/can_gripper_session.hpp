@@ -23,7 +23,9 @@
 namespace quadgrasp::socketcan {
 
 // Steps `master` until its action ends or `timeout_ms` passes, sleeping in poll() on the
-// transport between steps. Returns the state at the end (busy() is still true on timeout).
+// transport between steps, and returns early when a signal interrupts that sleep (EINTR, with
+// a handler installed without SA_RESTART): no error, the caller looks at its own flag. Returns
+// the state at the end (busy() is still true on timeout or interruption).
 hal::GripperState wait_until_idle(canopen::GripperMaster& master, FdCanTransport& transport, hal::Clock& clock,
                                   std::uint32_t timeout_ms);
 
@@ -35,7 +37,7 @@ class CanGripperSession {
 
   hal::Gripper& gripper() { return *master_; }
   canopen::GripperMaster& master() { return *master_; }
-  // Steps the gripper until its current action ends or timeout_ms passes.
+  // Steps the gripper until its current action ends, timeout_ms passes, or a signal comes.
   hal::GripperState wait(std::uint32_t timeout_ms) { return wait_until_idle(*master_, transport_, clock_, timeout_ms); }
   // Keeps heartbeats flowing while the caller does other work for `duration_ms`.
   void idle(std::uint32_t duration_ms);

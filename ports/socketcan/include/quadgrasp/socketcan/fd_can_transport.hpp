@@ -26,8 +26,12 @@ class FdCanTransport final : public hal::CanTransport {
   hal::TransportStatus send(const hal::CanFrame& frame, std::uint32_t timeout_us) override;
   hal::TransportStatus receive(hal::CanFrame& frame, std::uint32_t timeout_us) override;
 
-  // Waits at most timeout_us until a frame can be read; false on timeout.
+  // Waits at most timeout_us until a frame can be read; false on timeout, and false at once
+  // when a signal interrupts the wait (interrupted() then says so), so that a caller whose
+  // signal handler set a flag sees it without waiting out the timeout.
   bool wait_readable(std::uint32_t timeout_us);
+  // Whether the last wait_readable() ended early because of a signal (EINTR).
+  bool interrupted() const { return interrupted_; }
 
   // Records that were not a whole struct can_frame, or had a DLC above 8.
   std::uint32_t malformed_records() const { return malformed_; }
@@ -35,8 +39,10 @@ class FdCanTransport final : public hal::CanTransport {
   int last_errno() const { return last_errno_; }
 
  private:
-  bool wait(short events, std::uint32_t timeout_us, std::uint64_t start_us);
+  enum class WaitEnd : std::uint8_t { Ready, Timeout, Interrupted };
+  WaitEnd wait(short events, std::uint32_t timeout_us, std::uint64_t start_us, bool end_on_signal);
   int fd_ = -1;
+  bool interrupted_ = false;
   std::uint32_t malformed_ = 0;
   int last_errno_ = 0;
 };
