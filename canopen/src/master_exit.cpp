@@ -1,4 +1,5 @@
-// leave(): the session ends on purpose. Release opens (a motion) and disables the drive; then,
+// leave(): the session ends on purpose. Release opens (a motion, skipped when the drive is not
+// referenced) and disables the drive; then,
 // for both policies, 0x6007 is set to "no action" and the drive's heartbeat consumer switched
 // off before our heartbeat stops, so that our silence makes the drive do nothing.
 #include "quadgrasp/canopen/gripper_master.hpp"
@@ -29,7 +30,11 @@ bool GripperMaster::leave(ExitPolicy policy, float release_width_mm, float speed
 
 bool GripperMaster::issue_exit(std::uint64_t now_us) {
   switch (exit_) {
-    case ExitStep::Disable: return write(od::Controlword, cw::Shutdown, 2, now_us);
+    // After a safe stop (a fault, an interrupt) the drive may be in Quick Stop Active, which
+    // CiA 402 leaves only by Disable Voltage; after the opening it is Operation Enabled, and
+    // Shutdown keeps it ready for the next session without a full bring-up.
+    case ExitStep::Disable:
+      return write(od::Controlword, state_.referenced ? cw::Shutdown : cw::DisableVoltage, 2, now_us);
     case ExitStep::AbortOption: return write(od::AbortConnectionOption, 0, 2, now_us);  // 0: no action
     case ExitStep::ConsumerOff: return write(od::ConsumerHeartbeatTime, 0, 4, now_us);  // 0: not watched
   }
