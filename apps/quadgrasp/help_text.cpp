@@ -126,6 +126,9 @@ const char* const kPickHelp =
     "Plans a grasp, opens the gripper to the planned width plus the clearance on each side,\n"
     "prints the grasp pose, closes on the part and reports: gripped, no part, or a fault.\n"
     "With --can the drive is brought up once, and the session ends by --on-exit.\n"
+    "SIGINT (Ctrl-C) or SIGTERM during the pick stops the jaws at once (the CAN drive by\n"
+    "quick stop), reports where, and ends the session by --on-exit without moving the jaws\n"
+    "again (release only disables the drive); a further signal cuts the exit short.\n"
     "\n"
     "Gripper:\n"
     "  --sim               a simulated gripper (logs its commands, models jaw travel)\n"
@@ -143,6 +146,8 @@ const char* const kPickHelp =
     "  --part-width MM     simulated gripper: true width of the part between the jaws\n"
     "                      (default: the planned width)\n"
     "  --no-part           simulated gripper: nothing between the jaws\n"
+    "  --real-time         simulated gripper: its jaws move at wall-clock pace, so that a\n"
+    "                      Ctrl-C can be tried during a motion\n"
     "CAN gripper (as quadgrasp-can-gripper takes them; check the drive's EDS):\n"
     "  --counts-per-mm C   position counts per mm of jaw opening (default 1000)\n"
     "  --max-speed MM/S    fastest jaw speed, the drive's profile velocity (default 80)\n"
@@ -159,7 +164,8 @@ const char* const kPickHelp =
     "  1  no grasp planned, or the jaws closed on nothing\n"
     "  2  bad input or usage, a bad gripper setting included\n"
     "  3  the gripper faulted, could not be reached, the grasp failed, or the session could\n"
-    "     not be ended as --on-exit says\n";
+    "     not be ended as --on-exit says\n"
+    "  130, 143  stopped by SIGINT, SIGTERM (128 + the signal, as a shell reports it)\n";
 
 const char* const kWatchHelp =
     "Usage: quadgrasp watch --camera /dev/videoN [options]\n"

@@ -1,6 +1,7 @@
 // quadgrasp pick with the simulated gripper: the pose, the commands, and each outcome's status.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <regex>
 
 #include "cli_run.hpp"
@@ -10,6 +11,23 @@ using namespace quadgrasp::test;
 namespace {
 
 const std::string kImage = data("images/mpeg7/bottle-01.pgm");
+
+// A slow --real-time close: referenced by 0.12 s, open by 0.67 s, then 2.9 s of closing
+// towards the 5 mm part, so that a signal after 1.5 s lands in the middle of the grasp.
+const std::vector<std::string> kSlowPick = {"pick", kImage, "--mm-per-px", "0.25", "--sim", "--real-time",
+                                            "--speed", "2", "--stroke", "12", "--part-width", "5"};
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+// The width in "result      interrupted: grasp stopped at W mm (SIG...)", or -1.
+double interrupted_width(const std::string& out, const std::string& signal_name) {
+  std::smatch m;
+  const std::regex line("result      interrupted: grasp stopped at ([0-9.]+) mm \\(" + signal_name + "\\)\n");
+  return std::regex_search(out, m, line) ? std::stod(m[1]) : -1.0;
+}
 
 }  // namespace
 
@@ -144,4 +162,52 @@ TEST_CASE("pick: gripper values from the config file, named by file and line; th
   const CliRun plan = run_cli({"plan", kImage, "--config", conf}, dir);
   CHECK(plan.status == 0);
   CHECK(plan.err.empty());
+}
+
+TEST_CASE("pick --sim: SIGINT during the close stops the jaws there, exit 130", "[cli][pick][interrupt]") {
+  const ScratchDir dir;
+  const CliRun r = run_cli_signalled(kSlowPick, dir, {"INT"}, 1.5);
+  INFO(r.out << r.err);
+  CHECK(r.status == 130);
+  CHECK(r.err.empty());
+  const double stopped = interrupted_width(r.out, "SIGINT");
+  CHECK(stopped > 5.0);      // before the part
+  CHECK(stopped < 10.91);    // after the opening
+  CHECK(r.out.find("grasp failed: stopped before the jaws closed") != std::string::npos);
+  CHECK(r.out.find("gripped") == std::string::npos);
+}
+
+TEST_CASE("pick --sim: SIGTERM is an interrupt too, exit 143; after it release does not open the jaws", "[cli][pick][interrupt]") {
+  const ScratchDir dir;
+  const CliRun r = run_cli_signalled(with(kSlowPick, {"--on-exit", "release"}), dir, {"TERM"}, 1.5);
+  INFO(r.out << r.err);
+  CHECK(r.status == 143);
+  CHECK(interrupted_width(r.out, "SIGTERM") > 5.0);
+  CHECK(r.out.find("release") == std::string::npos);  // no release command in the log
+}
+
+TEST_CASE("pick --sim: a second signal right after the first changes nothing: one stop, exit by the first", "[cli][pick][interrupt]") {
+  const ScratchDir dir;
+  const CliRun r = run_cli_signalled(kSlowPick, dir, {"INT", "TERM"}, 1.5);
+  INFO(r.out << r.err);
+  CHECK(r.status == 130);
+  CHECK(interrupted_width(r.out, "SIGINT") > 5.0);
+  const std::vector<std::string> lines = r.out_lines();
+  CHECK(std::count_if(lines.begin(), lines.end(), [](const std::string& l) { return l.find(" stop at ") != std::string::npos; }) == 1);
+}
+
+TEST_CASE("pick --sim: a signal during --on-exit release's opening stops it; --real-time is --sim's only", "[cli][pick][interrupt]") {
+  const ScratchDir dir;
+  // The part as wide as the plan: gripped at 9.91 mm by about 1.17 s, then opening towards
+  // 12 mm at 2 mm/s until about 2.2 s.
+  std::vector<std::string> args(kSlowPick.begin(), kSlowPick.end() - 2);
+  const CliRun r = run_cli_signalled(with(args, {"--on-exit", "release", "--release-width", "12"}), dir, {"INT"}, 1.7);
+  INFO(r.out << r.err);
+  CHECK(r.status == 130);
+  CHECK(r.out.find("result      gripped at 9.910 mm") != std::string::npos);
+  CHECK(r.out.find(" stop at ") != std::string::npos);
+  CHECK(r.out.find("on exit     release abandoned: a stop signal came during it\n") != std::string::npos);
+  const CliRun can = run_cli({"pick", kImage, "--mm-per-px", "0.25", "--can", "vcan0", "--node", "5", "--real-time"}, dir);
+  CHECK(can.status == 2);
+  CHECK(can.err == "quadgrasp: error: pick: --real-time paces the simulated gripper (--sim); --can runs in real time\n");
 }

@@ -48,6 +48,26 @@ inline CliRun run_cli(const std::vector<std::string>& args, const ScratchDir& di
   return r;
 }
 
+// Runs the program in the background and sends it `signals` ("INT", "TERM") one right after
+// the other after `delay_s` seconds, as a user's Ctrl-C or a supervisor would.
+inline CliRun run_cli_signalled(const std::vector<std::string>& args, const ScratchDir& dir,
+                                const std::vector<std::string>& signals, double delay_s) {
+  std::string program = QUADGRASP_CLI_LAUNCHER + quote(QUADGRASP_CLI);
+  for (const std::string& a : args) program += " " + quote(a);
+  const std::string out = dir.file(".stdout"), err = dir.file(".stderr");
+  std::string script = program + " > " + quote(out) + " 2> " + quote(err) + " < /dev/null & pid=$!; sleep " +
+                       std::to_string(delay_s) + ";";
+  for (const std::string& signal : signals) script += " kill -" + signal + " $pid 2>/dev/null;";
+  script += " wait $pid";
+  CliRun r;
+  r.status = run("sh -c " + quote(script));
+  r.out = read_bytes(out);
+  r.err = read_bytes(err);
+  std::remove(out.c_str());
+  std::remove(err.c_str());
+  return r;
+}
+
 inline std::string data(const std::string& relative) {
   return std::string(QUADGRASP_TEST_DATA) + "/" + relative;
 }
