@@ -82,10 +82,10 @@ frames_since() { tail -n +"$1" "$LOG/candump.log"; }
 # Longer than --drive-consumer-timeout-ms (1.5 s): a drive still watching us reacts by then.
 AFTER_EXIT=2.5
 PICK="$BIN/quadgrasp pick $IMAGE --mm-per-px $SCALE --can $IF --node 12 $SLACK"
-# "STATE, jaws at W mm" with W within 0.05 mm of $2
+# "STATE, jaws at W mm" with W within ${4:-0.05} mm of $3
 state_is() {
-  w=$(echo "$1" | sed -n "s/.*: drive $2, jaws at \([0-9.]*\) mm$/\1/p")
-  [ -n "$w" ] && awk -v a="$w" -v b="$3" 'BEGIN { d = a - b; exit !(d < 0.05 && d > -0.05) }'
+  at=$(echo "$1" | sed -n "s/.*: drive $2, jaws at \([0-9.]*\) mm$/\1/p")
+  [ -n "$at" ] && awk -v a="$at" -v b="$3" -v t="${4:-0.05}" 'BEGIN { d = a - b; exit !(d < t && d > -t) }'
 }
 
 start_sim --part-width "$PART"
@@ -110,6 +110,42 @@ state=$(sim_state); echo "$state"
 frames_since $mark | grep -q " $IF 08C#" && bad "release: EMCY after the program ended" || ok "release: no EMCY after the program ended"
 state_is "$state" "ready to switch on, nmt operational" 50 && ok "release: jaws open, drive disabled" || bad "release: drive state after exit"
 stop_sim
+
+# A slow close interrupted as a user's Ctrl-C (SIGINT) or a supervisor (SIGTERM) would: the
+# jaws stop at once by quick stop, the pick says where, exit 128 + the signal, and the exit
+# policy runs without moving the jaws again. The sim's part is narrower than the plan, so the
+# close (1 mm/s from 10.9 mm) is still running when the signal comes 1.8 s after bring-up.
+interrupted_pick() {  # signal policy exit_status drive_state
+  start_sim --part-width 5 --start-width 12
+  mark=$(($(wc -l < "$LOG/candump.log") + 1))
+  $PICK --speed 1 --on-exit "$2" > "$LOG/interrupted.out" 2>&1 &
+  pick=$!
+  i=0  # the gripper line comes once the bring-up is done; the opening takes 1.1 s, then the close
+  while ! grep -q "^gripper " "$LOG/interrupted.out"; do i=$((i + 1)); [ $i -gt 200 ] && break; sleep 0.1; done
+  sleep 1.8
+  kill -"$1" "$pick"; wait "$pick"; rc=$?
+  out=$(cat "$LOG/interrupted.out"); echo "$out"
+  [ $rc -eq "$3" ] && ok "SIG$1 during the close, $2: exit $3" || bad "SIG$1 during the close, $2: rc=$rc"
+  w=$(echo "$out" | sed -n "s/^result      interrupted: grasp stopped at \([0-9.]*\) mm (SIG$1)\$/\1/p")
+  [ -n "$w" ] && awk -v w="$w" 'BEGIN { exit !(w > 5.1 && w < 10.9) }' \
+    && ok "SIG$1: the report says the jaws stopped at $w mm, between the opening and the part" \
+    || bad "SIG$1: no interrupted report between 5.1 and 10.9 mm"
+  # The quick stop is on the bus, and no new target position after it.
+  frames_since $mark > "$LOG/interrupted.can"
+  qs=$(grep -n " $IF 60C#2B40600002000000\$" "$LOG/interrupted.can" | head -1 | cut -d: -f1)
+  [ -n "$qs" ] && ok "SIG$1: candump saw the quick stop 60C#2B40600002000000" || bad "SIG$1: no quick stop on the bus"
+  [ -n "$qs" ] && ! tail -n +"$qs" "$LOG/interrupted.can" | grep -q " $IF 60C#237A6000" \
+    && ok "SIG$1: no motion command after the quick stop" || bad "SIG$1: a target position after the quick stop"
+  sleep $AFTER_EXIT
+  state=$(sim_state); echo "$state"
+  frames_since $mark | grep -q " $IF 08C#" && bad "SIG$1, $2: EMCY after the program ended" || ok "SIG$1, $2: no EMCY after the program ended"
+  # The report's width is the master's last position read: at 1 mm/s, 0.1 mm is 100 ms old.
+  state_is "$state" "$4, nmt operational" "$w" 0.1 && ok "SIG$1, $2: drive $4, jaws where the report says" \
+    || bad "SIG$1, $2: drive state after exit"
+  stop_sim
+}
+interrupted_pick INT hold 130 "quick stop active"
+interrupted_pick TERM release 143 "switch on disabled"
 
 start_sim --part-width none
 out=$($PICK 2>&1); rc=$?
