@@ -36,6 +36,7 @@ add_executable(quadgrasp
   pick_settings.cpp
   pick_on_master.cpp
   pick_over_can.cpp
+  pick_simulated.cpp
 )
 target_link_libraries(quadgrasp PRIVATE quadgrasp_plan_settings quadgrasp_calibration quadgrasp_host quadgrasp_v4l2 quadgrasp_socketcan quadgrasp_hal quadgrasp_core)
 target_compile_options(quadgrasp PRIVATE -Werror)

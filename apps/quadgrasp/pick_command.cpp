@@ -1,8 +1,6 @@
 // quadgrasp pick IMAGE.pgm --mm-per-px S (--sim | --can IFACE --node N) [options]
 #include <algorithm>
 #include <cstdio>
-#include <ctime>
-#include <memory>
 #include <optional>
 
 #include "arguments.hpp"
@@ -13,10 +11,9 @@
 #include "pick_over_can.hpp"
 #include "pick_sequence.hpp"
 #include "pick_settings.hpp"
+#include "pick_simulated.hpp"
 #include "plan_outcome.hpp"
 #include "quadgrasp/host/file_camera.hpp"
-#include "quadgrasp/host/simulated_gripper.hpp"
-#include "stop_signals.hpp"
 #include "summary_text.hpp"
 
 namespace quadgrasp::cli {
@@ -34,20 +31,6 @@ struct PickCommand {
 };
 
 constexpr float kSimulatedStrokeMm = 100.0f;
-
-std::uint64_t monotonic_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return std::uint64_t(ts.tv_sec) * 1000000u + std::uint64_t(ts.tv_nsec) / 1000u;
-}
-
-// Returns early when a signal comes, so that the caller sees it at once.
-void sleep_until_us(std::uint64_t wake_us) {
-  timespec wake{};
-  wake.tv_sec = time_t(wake_us / 1000000u);
-  wake.tv_nsec = long(wake_us % 1000000u) * 1000;
-  clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr);
-}
 
 float positive(const std::string& option, const std::string& text) {
   const double v = parse_number(option, text);
@@ -118,51 +101,6 @@ void print_robot_pose(const RobotGrasp& r) {
               r.center_x_mm, r.center_y_mm, r.angle_deg, r.width_mm);
 }
 
-// The simulated gripper's actions run on a simulated clock: at once, or with --real-time at
-// the pace of the wall clock, so that a stop signal can land during a motion as on a real one.
-FinishAction finish_simulated(host::SimulatedGripper& gripper, bool real_time) {
-  auto clock_us = std::make_shared<std::uint64_t>(0);
-  const std::uint64_t wall_start_us = monotonic_us();
-  return [&gripper, real_time, clock_us, wall_start_us](std::uint32_t limit_ms, int signals_seen) {
-    const std::uint64_t end_us = *clock_us + limit_ms * 1000ull;
-    for (;;) {
-      if (stop_signals_received() > signals_seen) {
-        gripper.stop();
-        return ActionEnd::Interrupted;
-      }
-      if (!gripper.step(*clock_us += 1000).moving) return ActionEnd::Finished;
-      if (*clock_us >= end_us) return ActionEnd::Overran;
-      if (real_time) sleep_until_us(wall_start_us + *clock_us);
-    }
-  };
-}
-
-int pick_simulated(const PickCommand& command, const PickSettings& gripper, const PickJob& job) {
-  host::SimulatedGripperConfig simulated;
-  simulated.stroke_mm = gripper.stroke_mm.value_or(kSimulatedStrokeMm);
-  simulated.max_speed_mm_s = std::max(200.0f, gripper.speed_mm_s);
-  simulated.part_width_mm =
-      command.no_part ? -1.0f : command.part_width_mm.value_or(job.grasp.width_mm);
-  host::SimulatedGripper simulated_gripper(simulated);
-  std::printf("gripper     simulated, stroke %.1f mm\n", simulated.stroke_mm);
-  std::fflush(stdout);
-  const StopOnSignal stop_on_signal;
-  const FinishAction finish = finish_simulated(simulated_gripper, command.real_time);
-  const PickReport report = run_pick_sequence(simulated_gripper, job, finish);
-  const bool interrupted = !report.interrupted_step.empty();
-  // Nothing outlives this program here; a release shows in the log what --can would do, and
-  // after an interrupt the jaws stay where they stopped, as on the CAN gripper.
-  bool abandoned = false;
-  if (gripper.on_exit == canopen::ExitPolicy::Release && report.state.referenced && !interrupted &&
-      simulated_gripper.release(std::min(gripper.release_width_mm.value_or(job.approach_width_mm), simulated.stroke_mm),
-                                gripper.speed_mm_s))
-    abandoned = finish(kActionLimitMs, 0) == ActionEnd::Interrupted;
-  const int status = print_pick_report(report, simulated_gripper.log(), first_stop_signal());
-  if (!abandoned) return status;
-  std::printf("on exit     release abandoned: a stop signal came during it\n");
-  return interrupted_exit_status(first_stop_signal());
-}
-
 }  // namespace
 
 int run_pick(const std::vector<std::string>& words) {
@@ -211,7 +149,12 @@ int run_pick(const std::vector<std::string>& words) {
   if (record.robot) print_robot_pose(*record.robot);
   if (command.can) return pick_over_can(*command.can, gripper, job);
 
-  return pick_simulated(command, gripper, job);
+  host::SimulatedGripperConfig simulated;
+  simulated.stroke_mm = simulated_stroke_mm;
+  simulated.max_speed_mm_s = std::max(200.0f, gripper.speed_mm_s);
+  simulated.part_width_mm =
+      command.no_part ? -1.0f : command.part_width_mm.value_or(job.grasp.width_mm);
+  return pick_simulated(simulated, command.real_time, gripper, job);
 }
 
 }  // namespace quadgrasp::cli
