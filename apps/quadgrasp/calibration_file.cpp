@@ -10,20 +10,31 @@
 namespace quadgrasp::cli {
 namespace {
 
+// What is wrong with one coefficient: the limits are a double's, not the planner settings'.
+std::string coefficient_problem(const Setting& s, const std::string& word, NumberProblem problem) {
+  const std::string row = s.origin + ": " + s.key + ": ";
+  switch (problem) {
+    case NumberProblem::TooLarge: return row + word + " is beyond what a double holds";
+    case NumberProblem::TooSmall: return row + word + " is too small to be told from zero";
+    default: return row + "'" + word + "' is not a number";
+  }
+}
+
 // Three strict numbers separated by blanks, into h[0..3): any finite double, so that every map
 // calibration_text() writes reads back.
 void parse_row(const Setting& s, double* h) {
   std::istringstream words(s.value);
   std::string word;
   int n = 0;
+  const std::string not_three = s.origin + ": " + s.key + ": '" + s.value + "' is not three numbers";
   while (words >> word) {
+    if (n == 3) throw CliError(not_three);
     double v = 0;
     const NumberProblem problem = read_double(word, v);
-    if (problem != NumberProblem::None || n == 3)
-      throw CliError(s.origin + ": " + s.key + ": '" + s.value + "' is not three numbers");
+    if (problem != NumberProblem::None) throw CliError(coefficient_problem(s, word, problem));
     h[n++] = v;
   }
-  if (n != 3) throw CliError(s.origin + ": " + s.key + ": '" + s.value + "' is not three numbers");
+  if (n != 3) throw CliError(not_three);
 }
 
 }  // namespace

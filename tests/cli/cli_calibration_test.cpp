@@ -149,6 +149,9 @@ TEST_CASE("too few, collinear and degenerate pairs, and bad files, are one-line 
   write_bytes(dir.file("broken.cal"), "model = affine\nrow1 = 1 0\nrow2 = 0 1 0\nrow3 = 0 0 1\n");
   check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("broken.cal")}, dir),
                        dir.file("broken.cal") + ":2: row1: '1 0' is not three numbers");
+  write_bytes(dir.file("four.cal"), "model = affine\nrow1 = 1 0 0 0\nrow2 = 0 1 0\nrow3 = 0 0 1\n");
+  check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("four.cal")}, dir),
+                       dir.file("four.cal") + ":2: row1: '1 0 0 0' is not three numbers");
   write_bytes(dir.file("partial.cal"), "model = homography\nrow1 = 1 0 0\n");
   check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("partial.cal")}, dir),
                        dir.file("partial.cal") + ": no row2");
@@ -174,8 +177,14 @@ TEST_CASE("every map calibrate writes is read back by --calibration, however lar
   write_bytes(dir.file("tiny.cal"),
               "model = homography\nrow1 = 1 0 0\nrow2 = 0 1 0\nrow3 = 4.9406564584124654e-324 0 1\n");
   CHECK(run_cli({"plan", kImage, "--json", "--calibration", dir.file("tiny.cal")}, dir).status == 0);
-  // What no double holds is still refused, naming the row.
+  // What no double holds is still refused, naming the row, the value and what is wrong with it.
   write_bytes(dir.file("huge.cal"), "model = homography\nrow1 = 1e400 0 0\nrow2 = 0 1 0\nrow3 = 0 0 1\n");
   check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("huge.cal")}, dir),
-                       dir.file("huge.cal") + ":2: row1: '1e400 0 0' is not three numbers");
+                       dir.file("huge.cal") + ":2: row1: 1e400 is beyond what a double holds");
+  write_bytes(dir.file("vanishing.cal"), "model = homography\nrow1 = 1 0 0\nrow2 = 0 1e-400 0\nrow3 = 0 0 1\n");
+  check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("vanishing.cal")}, dir),
+                       dir.file("vanishing.cal") + ":3: row2: 1e-400 is too small to be told from zero");
+  write_bytes(dir.file("word.cal"), "model = homography\nrow1 = 1 0 0\nrow2 = 0 1 0\nrow3 = 0 one 1\n");
+  check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("word.cal")}, dir),
+                       dir.file("word.cal") + ":4: row3: 'one' is not a number");
 }
