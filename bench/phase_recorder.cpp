@@ -13,7 +13,9 @@ void PhaseRecorder::phase_done(PlanPhase phase, int level) {
   if (phase == PlanPhase::BoundaryImage) slot = kBoundarySlot;
   if (phase == PlanPhase::Level) slot = level >= 1 && level <= kMaxLevels ? level_slot(level) : -1;
   if (slot >= 0) {
-    slot_us_[slot] = microseconds_between(last_, now);
+    // A hand-over to the next part runs the phases again: the slot is their sum.
+    const double us = microseconds_between(last_, now);
+    slot_us_[slot] = ran_[slot] ? slot_us_[slot] + us : us;
     ran_[slot] = true;
   }
   last_ = now;

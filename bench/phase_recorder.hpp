@@ -18,7 +18,8 @@ class PhaseRecorder final : public PlanObserver {
   // Call with the time plan() is started at: phase durations are measured from there.
   void start(BenchClock::time_point at);
   void phase_done(PlanPhase phase, int level) override;
-  // Microseconds spent in a slot during the last plan, or a negative value if it did not run.
+  // Microseconds spent in a slot during the last plan, summed over the parts it tried, or a
+  // negative value if it did not run.
   double slot_us(int slot) const;
 
  private:

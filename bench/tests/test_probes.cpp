@@ -1,10 +1,13 @@
 // The bench's measuring instruments: the stack probe, the phase recorder and the work bound.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <chrono>
+#include <thread>
 
 #include "allocation_counter.hpp"
 #include "frame_embedding.hpp"
 #include "image_file.hpp"
+#include "phase_recorder.hpp"
 #include "plan_timing.hpp"
 #include "stack_probe.hpp"
 #include "quadgrasp/search_limits.hpp"
@@ -60,6 +63,28 @@ TEST_CASE("the phase recorder times segmentation, boundary image and each level 
       if (!slot.empty()) phases += slot[run];
     CHECK(phases <= timed.total_us[run]);
   }
+}
+
+// A plan that hands over to the next part runs segmentation, the boundary image and levels once
+// per part it tries: each slot holds their sum, not the last part's share alone.
+TEST_CASE("the phase recorder adds up the phases of every part a plan tries") {
+  PhaseRecorder recorder;
+  recorder.start(BenchClock::now());
+  std::this_thread::sleep_for(std::chrono::milliseconds(3));
+  recorder.phase_done(PlanPhase::Segmentation, 0);
+  recorder.phase_done(PlanPhase::BoundaryImage, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(3));
+  recorder.phase_done(PlanPhase::Level, 1);
+  recorder.phase_done(PlanPhase::Segmentation, 0);  // the next part: at once
+  recorder.phase_done(PlanPhase::BoundaryImage, 0);
+  recorder.phase_done(PlanPhase::Level, 1);
+  CHECK(recorder.slot_us(kSegmentationSlot) >= 3000.0);
+  CHECK(recorder.slot_us(level_slot(1)) >= 3000.0);
+  CHECK(recorder.slot_us(level_slot(2)) < 0.0);
+  recorder.start(BenchClock::now());  // a new plan starts from nothing
+  CHECK(recorder.slot_us(kSegmentationSlot) < 0.0);
+  recorder.phase_done(PlanPhase::Segmentation, 0);
+  CHECK(recorder.slot_us(kSegmentationSlot) < 3000.0);
 }
 
 TEST_CASE("the allocation counter counts operator new") {
