@@ -432,6 +432,10 @@ Labelling label_frame(const ImageView& image, bool cleaned, const SegmentationCo
       label_components(image, first, statistics.uniform, config, buffers, part);
   if (!cleaned || config.threshold_mode != ThresholdMode::Otsu || part.binary_input)
     return labelling;
+  // The narrowed threshold is kept only with fewer components and a part, so a single part
+  // cannot be beaten: the cleaned noise texture is one such frame, and its narrowed labelling
+  // the costliest of all.
+  if (labelling.fits && labelling.parts > 0 && labelling.components <= 1) return labelling;
   const Classifier narrowed = narrowed_to_part_side(statistics.histogram, first);
   const Labelling second =
       label_components(image, narrowed, statistics.uniform, config, buffers, part);
