@@ -8,6 +8,7 @@
 add_library(quadgrasp_canopen STATIC
   src/frames.cpp
   src/texts.cpp
+  src/message_format.cpp
   src/sdo_client.cpp
   src/cia402.cpp
   src/heartbeat_consumer.cpp

@@ -84,7 +84,7 @@ bool GripperMaster::grasp(const hal::GraspRequest& request) {
     fail(GripperFault::InvalidArgument, 0,
          "grasp of %.2f mm at %.2f mm/s, force %.3f, eps -%.2f/+%.2f mm, timeout %u ms: out of range",
          request.width_mm, request.speed_mm_s, request.force_limit, request.epsilon_inner_mm,
-         request.epsilon_outer_mm, request.timeout_ms);
+         request.epsilon_outer_mm, unsigned(request.timeout_ms));
     return false;
   }
   state_.gripped = false;

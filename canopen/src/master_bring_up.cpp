@@ -73,7 +73,7 @@ bool GripperMaster::issue_bring_up(std::uint64_t now_us) {
     case BringUpStep::WaitBootUp:
       if (now_us >= step_deadline_us_) {
         fail(GripperFault::CommTimeout, 0, "node %u sent no boot-up within %u ms of NMT reset %s", config_.node,
-             config_.boot_timeout_ms, node_reset_done_ ? "node" : "communication");
+             unsigned(config_.boot_timeout_ms), node_reset_done_ ? "node" : "communication");
       }
       return true;  // on_boot_up() moves on when the boot-up arrives
     case BringUpStep::ReadDeviceType: return read(od::DeviceType, now_us);
@@ -119,7 +119,7 @@ void GripperMaster::on_bring_up_done(const SdoResult& r, std::uint64_t now_us) {
     case BringUpStep::ReadDeviceType:
       if ((r.value & 0xFFFF) != od::kProfileCiA402) {
         fail(GripperFault::Protocol, r.value, "node %u device type 0x%08X is not a CiA 402 drive (profile %u)",
-             config_.node, r.value, r.value & 0xFFFF);
+             config_.node, unsigned(r.value), unsigned(r.value & 0xFFFF));
         return;
       }
       bring_up_ = config_.expected_vendor_id != 0 ? BringUpStep::ReadVendor
@@ -132,7 +132,7 @@ void GripperMaster::on_bring_up_done(const SdoResult& r, std::uint64_t now_us) {
       const std::uint32_t expected = vendor ? config_.expected_vendor_id : config_.expected_product_code;
       if (expected != 0 && r.value != expected) {
         fail(GripperFault::Protocol, r.value, "node %u identity: %s 0x%08X, expected 0x%08X", config_.node,
-             vendor ? "vendor id" : "product code", r.value, expected);
+             vendor ? "vendor id" : "product code", unsigned(r.value), unsigned(expected));
         return;
       }
       bring_up_ = vendor && config_.expected_product_code != 0 ? BringUpStep::ReadProduct : BringUpStep::Configure;

@@ -1,8 +1,8 @@
 // The gripper master's bus side: frames in (SDO answers, heartbeats, EMCY, error frames) and
 // frames out through a small queue, so that a full transmit queue is retried on the next step
 // instead of waited out inside it.
-#include <cstdio>
 
+#include "message_format.hpp"
 #include "quadgrasp/canopen/cob_id.hpp"
 #include "quadgrasp/canopen/gripper_master.hpp"
 
@@ -106,7 +106,7 @@ void GripperMaster::on_emcy(const hal::CanFrame& frame) {
   last_emcy_register_ = emcy.error_register;
   if (severity == EmcySeverity::Warning) {
     ++counters_.emcy_warnings;
-    std::snprintf(warning_, sizeof warning_, "node %u EMCY 0x%04X (%s), error register 0x%02X: a warning",
+    format_message(warning_, sizeof warning_, "node %u EMCY 0x%04X (%s), error register 0x%02X: a warning",
                   config_.node, emcy.error_code, emcy_code_text(emcy.error_code), emcy.error_register);
     if (!config_.emcy_warnings_fatal) return;
   }

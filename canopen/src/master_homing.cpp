@@ -32,7 +32,7 @@ bool GripperMaster::issue_homing(std::uint64_t now_us) {
     case HomingStep::Pause:
       if (now_us >= step_deadline_us_) {
         fail(GripperFault::MotionTimeout, 0, "node %u: homing did not finish within %u ms", config_.node,
-             config_.homing_timeout_ms);
+             unsigned(config_.homing_timeout_ms));
         return true;
       }
       if (pause_until(wait_until_us_, now_us)) return true;

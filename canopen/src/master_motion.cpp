@@ -4,9 +4,9 @@
 // judged from their positions: "stopped" scales with the commanded speed and is not judged
 // before the acceleration ramp could have brought them up to speed.
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 
+#include "message_format.hpp"
 #include "quadgrasp/canopen/gripper_master.hpp"
 
 namespace quadgrasp::canopen {
@@ -38,7 +38,7 @@ bool GripperMaster::check_motion_deadline(std::uint64_t now_us) {
   // The time limit holds even while a request is in flight: a slow answer must not stretch it.
   if (now_us < motion_deadline_us_) return false;
   if (action_ == Action::Grasp) {
-    fail(GripperFault::MotionTimeout, 0, "grasp did not settle within %u ms (jaws at %.2f mm)", grasp_.timeout_ms,
+    fail(GripperFault::MotionTimeout, 0, "grasp did not settle within %u ms (jaws at %.2f mm)", unsigned(grasp_.timeout_ms),
          state_.width_mm);
   } else {
     fail(GripperFault::MotionTimeout, 0, "move did not reach its target in time (jaws at %.2f mm)", state_.width_mm);
@@ -119,7 +119,7 @@ void GripperMaster::on_motion_status(std::uint64_t now_us) {
       fail(GripperFault::Protocol, statusword_, low_wanted
                ? "node %u kept the set-point acknowledge (bit 12) high for %u ms after new set-point went low"
                : "node %u did not acknowledge the new set-point within %u ms",
-           config_.node, config_.ack_timeout_ms);
+           config_.node, unsigned(config_.ack_timeout_ms));
     }
     return;
   }
@@ -165,9 +165,9 @@ void GripperMaster::finish_grasp(GraspOutcome outcome) {
   state_.gripped = outcome == GraspOutcome::Gripped;
   end_motion();
   if (outcome == GraspOutcome::NoPart) {
-    std::snprintf(error_, sizeof error_, "jaws closed to %.2f mm: no part between them", state_.width_mm);
+    format_message(error_, sizeof error_, "jaws closed to %.2f mm: no part between them", state_.width_mm);
   } else if (outcome == GraspOutcome::Failed) {
-    std::snprintf(error_, sizeof error_, "jaws stopped at %.2f mm, outside the accepted [%.2f, %.2f] mm",
+    format_message(error_, sizeof error_, "jaws stopped at %.2f mm, outside the accepted [%.2f, %.2f] mm",
                   state_.width_mm, grasp_.width_mm - grasp_.epsilon_inner_mm, grasp_.width_mm + grasp_.epsilon_outer_mm);
   }
 }

@@ -2,9 +2,9 @@
 // as configured), then asked for its own account (0x603F, 0x1001, the newest 0x1003 entries),
 // and only then is the fault reported in state(). stop() uses the same commands.
 #include <cstdarg>
-#include <cstdio>
 #include <cstring>
 
+#include "message_format.hpp"
 #include "quadgrasp/canopen/gripper_master.hpp"
 
 namespace quadgrasp::canopen {
@@ -40,7 +40,7 @@ void append(char* text, std::size_t size, const char* format, ...) {
   if (used + 1 >= size) return;
   std::va_list args;
   va_start(args, format);
-  std::vsnprintf(text + used, size - used, format, args);
+  format_message_v(text + used, size - used, format, args);
   va_end(args);
 }
 
@@ -53,7 +53,7 @@ void register_names(std::uint8_t value, char* out, std::size_t size) {
     if (!(value & (1u << bit))) continue;
     append(out, size, out[0] ? ", %s" : "%s", kBits[bit]);
   }
-  if (!out[0]) std::snprintf(out, size, "none");
+  if (!out[0]) format_message(out, size, "none");
 }
 
 }  // namespace
@@ -63,7 +63,7 @@ void GripperMaster::fail(GripperFault fault, std::uint32_t code, const char* for
   if (fault == GripperFault::InvalidArgument || first) {
     std::va_list args;
     va_start(args, format);
-    std::vsnprintf(error_, sizeof error_, format, args);
+    format_message_v(error_, sizeof error_, format, args);
     va_end(args);
   }
   if (fault == GripperFault::InvalidArgument) {  // a refused command: nothing was running
@@ -97,11 +97,11 @@ void GripperMaster::fail(GripperFault fault, std::uint32_t code, const char* for
 void GripperMaster::fail_sdo(const SdoResult& r) {
   if (r.error == SdoError::Timeout) {
     fail(GripperFault::CommTimeout, 0, "node %u: no SDO answer for 0x%04X/%02X within %u ms", config_.node, r.index,
-         r.sub, config_.sdo_timeout_ms);
+         r.sub, unsigned(config_.sdo_timeout_ms));
   } else if (r.error == SdoError::Abort) {
     const std::uint32_t code = static_cast<std::uint32_t>(r.abort_code);
     fail(GripperFault::Protocol, code, "node %u aborted SDO 0x%04X/%02X: 0x%08X %s", config_.node, r.index, r.sub,
-         code, sdo_abort_text(code));
+         unsigned(code), sdo_abort_text(code));
   } else {
     fail(GripperFault::Protocol, 0, "node %u: SDO 0x%04X/%02X answer rejected: %s", config_.node, r.index, r.sub,
          sdo_error_name(r.error));

@@ -60,7 +60,8 @@ add_cortex_m7_image(quadgrasp-cortex-m7-icount icount_main.cpp qemu_mps2_an500.l
 # quadgrasp-cortex-m7-pick.elf, for QEMU's mps2-an500: plans its frame, then rehearses the
 # pick on the CANopen master (canopen/) against the simulated drive over an in-memory bus,
 # printing the transcript over semihosting; CI compares it with the host's (50-cross.sh).
-# The master formats its error texts with snprintf: this image brings heap-free ones.
+# The master formats its texts itself (canopen/src/message_format.cpp): no C library printf,
+# whose newlib version reaches the heap.
 add_cortex_m7_image(quadgrasp-cortex-m7-pick pick_main.cpp qemu_mps2_an500.ld)
-target_sources(quadgrasp-cortex-m7-pick PRIVATE firmware_pick.cpp bare_metal_format.cpp)
+target_sources(quadgrasp-cortex-m7-pick PRIVATE firmware_pick.cpp)
 target_link_libraries(quadgrasp-cortex-m7-pick PRIVATE quadgrasp_pick_rehearsal)

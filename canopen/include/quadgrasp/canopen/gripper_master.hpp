@@ -196,6 +196,9 @@ class GripperMaster final : public hal::Gripper {
   void finish_grasp(hal::GraspOutcome outcome);
   void end_motion();
   // master_safety.cpp
+#if defined(__GNUC__)
+  __attribute__((format(printf, 4, 5)))  // `this` is argument 1
+#endif
   void fail(hal::GripperFault fault, std::uint32_t code, const char* format, ...);
   void fail_sdo(const SdoResult& result);
   void start_safe_stop(bool reachable);

@@ -1,15 +1,9 @@
-// snprintf and vsnprintf for the pick image, without the heap. The CANopen master writes its
-// one-line errors with them; newlib-nano's versions reach _malloc_r and _sbrk, which this
-// firmware refuses to link (check_no_heap.cmake). Defined here, they take the place of the C
-// library's. They cover what the master's messages use: %d %i %u %x %X %s %c %f %%, the flags
-// '0' and '-', a width, a precision, and the length modifiers h, hh, l, ll, z. A %f is printed
-// from an integer scaling of the value (six digits at most): enough for the "30.40 mm" of an
-// error text; the transcripts CI compares never contain one.
-#include <cstdarg>
-#include <cstddef>
-#include <cstdint>
-#include <cstdio>
+// printf's grammar for the master's texts, written without the C library (message_format.hpp).
+#include "message_format.hpp"
 
+#include <cstdint>
+
+namespace quadgrasp::canopen {
 namespace {
 
 class Output {
@@ -71,27 +65,42 @@ void emit_integer(Output& out, const Spec& spec, bool negative, unsigned long lo
   emit(out, spec, negative, digits, count);
 }
 
+// Rounds to nearest, a half to even as glibc does when the half is exact.
+unsigned long long rounded(double value) {
+  const unsigned long long whole = static_cast<unsigned long long>(value);
+  const double rest = value - static_cast<double>(whole);
+  return whole + (rest > 0.5 || (rest == 0.5 && (whole & 1)) ? 1 : 0);
+}
+
 void emit_fixed(Output& out, const Spec& spec, double value) {
   int precision = spec.precision < 0 ? 6 : spec.precision;
   if (precision > 6) precision = 6;
   const bool negative = value < 0;
   const double magnitude = negative ? -value : value;
-  unsigned long long scale = 1;
-  for (int i = 0; i < precision; ++i) scale *= 10;
-  if (!(magnitude < 1e12)) {  // also NaN: no integer holds it; say so rather than guess
-    const char big[] = {'o', 'v', 'e', 'r'};
-    emit(out, spec, negative, big, 4);
+  if (!(magnitude < 1.8e19)) {  // no 64-bit integer holds the digits: say what it is
+    const bool not_a_number = magnitude != magnitude;
+    const bool infinite = !not_a_number && magnitude - magnitude != 0.0;
+    const char* word = not_a_number ? "nan" : infinite ? "inf" : "huge";
+    int n = 0;
+    while (word[n] != '\0') ++n;
+    emit(out, spec, negative && word[0] != 'n', word, n);
     return;
   }
-  const unsigned long long scaled = static_cast<unsigned long long>(magnitude * static_cast<double>(scale) + 0.5);
-  char digits[40];
-  int count = to_digits(scaled / scale, 10, false, digits);
+  unsigned long long scale = 1;
+  for (int i = 0; i < precision; ++i) scale *= 10;
+  // The whole part exactly, the fraction scaled and rounded: no digit is lost to the scaling.
+  unsigned long long whole = static_cast<unsigned long long>(magnitude);
+  unsigned long long fraction = rounded((magnitude - static_cast<double>(whole)) * static_cast<double>(scale));
+  if (precision == 0) fraction = 0, whole = rounded(magnitude);
+  if (fraction >= scale) fraction -= scale, ++whole;
+  char digits[48];
+  int count = to_digits(whole, 10, false, digits);
   if (precision > 0) {
     digits[count++] = '.';
-    char fraction[24];
-    const int fraction_count = to_digits(scaled % scale, 10, false, fraction);
+    char fraction_digits[24];
+    const int fraction_count = to_digits(fraction, 10, false, fraction_digits);
     for (int i = fraction_count; i < precision; ++i) digits[count++] = '0';
-    for (int i = 0; i < fraction_count; ++i) digits[count++] = fraction[i];
+    for (int i = 0; i < fraction_count; ++i) digits[count++] = fraction_digits[i];
   }
   emit(out, spec, negative, digits, count);
 }
@@ -114,7 +123,7 @@ const char* parse_spec(const char* f, Spec& spec, std::va_list& args) {
   return f;
 }
 
-int format(char* buffer, std::size_t size, const char* f, std::va_list args) {
+int format(char* buffer, std::size_t size, const char* f, std::va_list& args) {
   Output out(buffer, size);
   for (; *f != '\0'; ++f) {
     if (*f != '%') {
@@ -163,7 +172,7 @@ int format(char* buffer, std::size_t size, const char* f, std::va_list args) {
 
 }  // namespace
 
-extern "C" int vsnprintf(char* buffer, std::size_t size, const char* pattern, std::va_list args) {
+int format_message_v(char* buffer, std::size_t size, const char* pattern, std::va_list args) {
   std::va_list copy;
   va_copy(copy, args);
   const int length = format(buffer, size, pattern, copy);
@@ -171,10 +180,12 @@ extern "C" int vsnprintf(char* buffer, std::size_t size, const char* pattern, st
   return length;
 }
 
-extern "C" int snprintf(char* buffer, std::size_t size, const char* pattern, ...) {
+int format_message(char* buffer, std::size_t size, const char* pattern, ...) {
   std::va_list args;
   va_start(args, pattern);
   const int length = format(buffer, size, pattern, args);
   va_end(args);
   return length;
 }
+
+}  // namespace quadgrasp::canopen
