@@ -63,6 +63,15 @@ void check_robot_grasp(const Json& grasp, const Map& m) {
   CHECK(robot["angle_deg"].number == Approx(angle).margin(0.01));
 }
 
+// `plan --calibration` of a file holding `text` fails with one line: the file's name, then
+// `message` (":2: row1: ..." for a line's problem).
+void check_calibration_refused(ScratchDir& dir, const std::string& name, const std::string& text,
+                               const std::string& message) {
+  write_bytes(dir.file(name), text);
+  check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file(name)}, dir),
+                       dir.file(name) + message);
+}
+
 }  // namespace
 
 TEST_CASE("calibrate fits an affine map; plan --calibration reports the robot-frame grasp",
@@ -146,15 +155,12 @@ TEST_CASE("too few, collinear and degenerate pairs, and bad files, are one-line 
                        dir.file("bad.txt") + ":2: expected 'u v x y' (pixels, then millimetres), got '10 0 2'");
   check_one_error_line(run_cli({"calibrate", dir.file("three.txt"), "--model", "cubic"}, dir),
                        "--model: 'cubic' is not affine or homography");
-  write_bytes(dir.file("broken.cal"), "model = affine\nrow1 = 1 0\nrow2 = 0 1 0\nrow3 = 0 0 1\n");
-  check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("broken.cal")}, dir),
-                       dir.file("broken.cal") + ":2: row1: '1 0' is not three numbers");
-  write_bytes(dir.file("four.cal"), "model = affine\nrow1 = 1 0 0 0\nrow2 = 0 1 0\nrow3 = 0 0 1\n");
-  check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("four.cal")}, dir),
-                       dir.file("four.cal") + ":2: row1: '1 0 0 0' is not three numbers");
-  write_bytes(dir.file("partial.cal"), "model = homography\nrow1 = 1 0 0\n");
-  check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("partial.cal")}, dir),
-                       dir.file("partial.cal") + ": no row2");
+  check_calibration_refused(dir, "broken.cal", "model = affine\nrow1 = 1 0\nrow2 = 0 1 0\nrow3 = 0 0 1\n",
+                            ":2: row1: '1 0' is not three numbers");
+  check_calibration_refused(dir, "four.cal", "model = affine\nrow1 = 1 0 0 0\nrow2 = 0 1 0\nrow3 = 0 0 1\n",
+                            ":2: row1: '1 0 0 0' is not three numbers");
+  check_calibration_refused(dir, "partial.cal", "model = homography\nrow1 = 1 0 0\n",
+                            ": no row2");
   check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("none.cal")}, dir),
                        dir.file("none.cal") + ": No such file or directory");
 }
@@ -178,13 +184,10 @@ TEST_CASE("every map calibrate writes is read back by --calibration, however lar
               "model = homography\nrow1 = 1 0 0\nrow2 = 0 1 0\nrow3 = 4.9406564584124654e-324 0 1\n");
   CHECK(run_cli({"plan", kImage, "--json", "--calibration", dir.file("tiny.cal")}, dir).status == 0);
   // What no double holds is still refused, naming the row, the value and what is wrong with it.
-  write_bytes(dir.file("huge.cal"), "model = homography\nrow1 = 1e400 0 0\nrow2 = 0 1 0\nrow3 = 0 0 1\n");
-  check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("huge.cal")}, dir),
-                       dir.file("huge.cal") + ":2: row1: 1e400 is beyond what a double holds");
-  write_bytes(dir.file("vanishing.cal"), "model = homography\nrow1 = 1 0 0\nrow2 = 0 1e-400 0\nrow3 = 0 0 1\n");
-  check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("vanishing.cal")}, dir),
-                       dir.file("vanishing.cal") + ":3: row2: 1e-400 is too small to be told from zero");
-  write_bytes(dir.file("word.cal"), "model = homography\nrow1 = 1 0 0\nrow2 = 0 1 0\nrow3 = 0 one 1\n");
-  check_one_error_line(run_cli({"plan", kImage, "--calibration", dir.file("word.cal")}, dir),
-                       dir.file("word.cal") + ":4: row3: 'one' is not a number");
+  check_calibration_refused(dir, "huge.cal", "model = homography\nrow1 = 1e400 0 0\nrow2 = 0 1 0\nrow3 = 0 0 1\n",
+                            ":2: row1: 1e400 is beyond what a double holds");
+  check_calibration_refused(dir, "vanishing.cal", "model = homography\nrow1 = 1 0 0\nrow2 = 0 1e-400 0\nrow3 = 0 0 1\n",
+                            ":3: row2: 1e-400 is too small to be told from zero");
+  check_calibration_refused(dir, "word.cal", "model = homography\nrow1 = 1 0 0\nrow2 = 0 1 0\nrow3 = 0 one 1\n",
+                            ":4: row3: 'one' is not a number");
 }
