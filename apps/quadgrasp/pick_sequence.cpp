@@ -48,6 +48,12 @@ PickReport run_pick_sequence(hal::Gripper& gripper, const PickJob& job, const Fi
 int print_pick_report(const PickReport& report, const std::vector<std::string>& log, int stop_signal) {
   for (const std::string& line : log) std::printf("  %s\n", line.c_str());
   const hal::GripperState& s = report.state;
+  if (!report.interrupted_step.empty() && s.fault != hal::GripperFault::None) {
+    // The stop did not end as commanded: the drive may still be moving.
+    std::printf("result      interrupted: %s, then the stop faulted at %.3f mm (%s; %s)\n",
+                report.interrupted_step.c_str(), s.width_mm, hal::fault_name(s.fault), stop_signal_name(stop_signal));
+    return kExitGripper;
+  }
   if (!report.interrupted_step.empty()) {
     std::printf("result      interrupted: %s stopped at %.3f mm (%s)\n", report.interrupted_step.c_str(),
                 s.width_mm, stop_signal_name(stop_signal));

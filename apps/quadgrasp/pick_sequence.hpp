@@ -48,7 +48,7 @@ constexpr int kIgnoreSignals = 1 << 30;
 PickReport run_pick_sequence(hal::Gripper& gripper, const PickJob& job, const FinishAction& finish);
 
 // Prints the gripper's log and the outcome; returns the exit status (0 gripped, 1 no part,
-// 3 a gripper fault, 128 + the signal for an interrupted pick).
+// 3 a gripper fault, 128 + the signal for an interrupted pick, 3 when its stop faulted).
 int print_pick_report(const PickReport& report, const std::vector<std::string>& log, int stop_signal);
 
 }  // namespace quadgrasp::cli

@@ -12,10 +12,13 @@ namespace {
 
 const std::string kImage = data("images/mpeg7/bottle-01.pgm");
 
-// A slow --real-time close: referenced by 0.12 s, open by 0.67 s, then 2.9 s of closing
-// towards the 5 mm part, so that a signal after 1.5 s lands in the middle of the grasp.
+// A slow --real-time close: from the gripper line on, referenced by 0.12 s, open by 0.67 s,
+// then 2.9 s of closing towards the 5 mm part, so that a signal after 1.5 s lands in the
+// middle of the grasp.
 const std::vector<std::string> kSlowPick = {"pick", kImage, "--mm-per-px", "0.25", "--sim", "--real-time",
                                             "--speed", "2", "--stroke", "12", "--part-width", "5"};
+
+const std::string kGripperLine = "gripper     simulated";
 
 std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
   args.insert(args.end(), more.begin(), more.end());
@@ -166,7 +169,7 @@ TEST_CASE("pick: gripper values from the config file, named by file and line; th
 
 TEST_CASE("pick --sim: SIGINT during the close stops the jaws there, exit 130", "[cli][pick][interrupt]") {
   const ScratchDir dir;
-  const CliRun r = run_cli_signalled(kSlowPick, dir, {"INT"}, 1.5);
+  const CliRun r = run_cli_signalled(kSlowPick, dir, kGripperLine, {"INT"}, 1.5);
   INFO(r.out << r.err);
   CHECK(r.status == 130);
   CHECK(r.err.empty());
@@ -179,7 +182,7 @@ TEST_CASE("pick --sim: SIGINT during the close stops the jaws there, exit 130", 
 
 TEST_CASE("pick --sim: SIGTERM is an interrupt too, exit 143; after it release does not open the jaws", "[cli][pick][interrupt]") {
   const ScratchDir dir;
-  const CliRun r = run_cli_signalled(with(kSlowPick, {"--on-exit", "release"}), dir, {"TERM"}, 1.5);
+  const CliRun r = run_cli_signalled(with(kSlowPick, {"--on-exit", "release"}), dir, kGripperLine, {"TERM"}, 1.5);
   INFO(r.out << r.err);
   CHECK(r.status == 143);
   CHECK(interrupted_width(r.out, "SIGTERM") > 5.0);
@@ -188,7 +191,7 @@ TEST_CASE("pick --sim: SIGTERM is an interrupt too, exit 143; after it release d
 
 TEST_CASE("pick --sim: a second signal right after the first changes nothing: one stop, exit by the first", "[cli][pick][interrupt]") {
   const ScratchDir dir;
-  const CliRun r = run_cli_signalled(kSlowPick, dir, {"INT", "TERM"}, 1.5);
+  const CliRun r = run_cli_signalled(kSlowPick, dir, kGripperLine, {"INT", "TERM"}, 1.5);
   INFO(r.out << r.err);
   CHECK(r.status == 130);
   CHECK(interrupted_width(r.out, "SIGINT") > 5.0);
@@ -201,7 +204,7 @@ TEST_CASE("pick --sim: a signal during --on-exit release's opening stops it; --r
   // The part as wide as the plan: gripped at 9.91 mm by about 1.17 s, then opening towards
   // 12 mm at 2 mm/s until about 2.2 s.
   std::vector<std::string> args(kSlowPick.begin(), kSlowPick.end() - 2);
-  const CliRun r = run_cli_signalled(with(args, {"--on-exit", "release", "--release-width", "12"}), dir, {"INT"}, 1.7);
+  const CliRun r = run_cli_signalled(with(args, {"--on-exit", "release", "--release-width", "12"}), dir, kGripperLine, {"INT"}, 1.7);
   INFO(r.out << r.err);
   CHECK(r.status == 130);
   CHECK(r.out.find("result      gripped at 9.910 mm") != std::string::npos);

@@ -49,13 +49,17 @@ inline CliRun run_cli(const std::vector<std::string>& args, const ScratchDir& di
 }
 
 // Runs the program in the background and sends it `signals` ("INT", "TERM") one right after
-// the other after `delay_s` seconds, as a user's Ctrl-C or a supervisor would.
-inline CliRun run_cli_signalled(const std::vector<std::string>& args, const ScratchDir& dir,
+// the other, `delay_s` seconds after its stdout shows a line starting with `ready` (so that
+// the time planning takes, under an emulator too, does not count), as a user's Ctrl-C or a
+// supervisor would.
+inline CliRun run_cli_signalled(const std::vector<std::string>& args, const ScratchDir& dir, const std::string& ready,
                                 const std::vector<std::string>& signals, double delay_s) {
   std::string program = QUADGRASP_CLI_LAUNCHER + quote(QUADGRASP_CLI);
   for (const std::string& a : args) program += " " + quote(a);
   const std::string out = dir.file(".stdout"), err = dir.file(".stderr");
-  std::string script = program + " > " + quote(out) + " 2> " + quote(err) + " < /dev/null & pid=$!; sleep " +
+  std::string script = program + " > " + quote(out) + " 2> " + quote(err) + " < /dev/null & pid=$!; i=0;" +
+                       " until grep -q " + quote("^" + ready) + " " + quote(out) +
+                       "; do i=$((i + 1)); [ $i -gt 3000 ] && break; sleep 0.01; done; sleep " +
                        std::to_string(delay_s) + ";";
   for (const std::string& signal : signals) script += " kill -" + signal + " $pid 2>/dev/null;";
   script += " wait $pid";

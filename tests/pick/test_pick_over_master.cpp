@@ -154,6 +154,7 @@ namespace {
 struct SignalWhen {
   std::function<bool()> when;
   int signal_number = SIGINT;
+  std::function<void()> also = [] {};  // what else happens at that moment
   bool raised = false;
   // How many frames the master had sent by then: those of the tick that raised the signal
   // reach the drive in the next tick, so this is counted after it.
@@ -181,6 +182,7 @@ cli::FinishAction finish_raising(BusBench& bench, std::vector<SignalWhen>& signa
         if (s.raised || !s.when()) continue;
         s.raised = true;
         s.jaws_mm = bench.sim.width_mm();
+        s.also();
         std::raise(s.signal_number);
       }
     }
@@ -350,4 +352,30 @@ TEST_CASE("a signal during --on-exit release's opening stops the opening at once
   CHECK(status == 130);
   CHECK(text.find("result      gripped at ") != std::string::npos);
   CHECK(text.find("on exit     release abandoned: ") != std::string::npos);
+}
+
+TEST_CASE("a drive that stops answering as the signal comes: the stop faults, exit 3, not 130", "[pick][interrupt]") {
+  BusBench bench(with_part(30.4f));
+  REQUIRE(bench.bring_up());
+  const cli::StopOnSignal stop_on_signal;
+  std::vector<SignalWhen> signals{{[&] { return bench.master->state().grasp == hal::GraspOutcome::Pending &&
+                                                bench.sim.width_mm() < 36.0f; },
+                                   SIGINT, [&] { bench.sim_powered = false; }}};
+  const cli::CanPickOutcome outcome =
+      cli::pick_on_master(*bench.master, slow_close(), exit_by(ExitPolicy::Hold), finish_raising(bench, signals));
+  REQUIRE(signals[0].raised);
+  CHECK(outcome.pick.interrupted_step == "grasp");
+  CHECK(outcome.pick.state.fault == hal::GripperFault::CommTimeout);
+  // The position read in flight is never answered: its abort (0x80) goes first, as the SDO
+  // client aborts every request it gives up on; then the quick stop, unanswered too.
+  const std::vector<std::string> requests = bench.master_requests_since(signals[0].frames_before);
+  REQUIRE(requests.size() >= 2);
+  CHECK(requests[0].rfind("60C#80", 0) == 0);
+  CHECK(requests[1] == kQuickStop);
+  CHECK_FALSE(outcome.left);
+  const auto [text, status] = printed(outcome, SIGINT);
+  CHECK(status == 3);
+  CHECK(text.find("result      interrupted: grasp, then the stop faulted at ") != std::string::npos);
+  CHECK(text.find("(comm_timeout; SIGINT)\n") != std::string::npos);
+  CHECK(text.find("on exit     hold failed: ") != std::string::npos);
 }
