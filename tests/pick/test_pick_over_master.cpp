@@ -251,7 +251,7 @@ TEST_CASE("SIGINT during the close: quick stop first, jaws stopped between, hold
   // Stopped at once: 40 mm/s for a step and the SDO round trip.
   const float stopped_mm = bench.sim.width_mm();
   CHECK(signals[0].jaws_mm - stopped_mm >= 0.0f);
-  CHECK(signals[0].jaws_mm - stopped_mm < 0.5f);
+  CHECK(signals[0].jaws_mm - stopped_mm < 0.2f);  // measured: 0.04 mm, one 1 ms tick
   CHECK(stopped_mm > 31.5f);  // between the start and the part
   CHECK(outcome.pick.state.width_mm == Approx(stopped_mm).margin(0.5));
   // Hold: the drive is told not to react to our silence, and stays where the stop left it.
@@ -286,7 +286,7 @@ TEST_CASE("SIGTERM during the close with --on-exit release: the jaws do not open
   CHECK(outcome.left);
   const float stopped_mm = bench.sim.width_mm();
   CHECK(stopped_mm > 31.5f);
-  CHECK(signals[0].jaws_mm - stopped_mm < 0.5f);
+  CHECK(signals[0].jaws_mm - stopped_mm < 0.2f);  // measured: 0.04 mm, one 1 ms tick
   const auto [text, status] = printed(outcome, SIGTERM);
   CHECK(status == 143);
   CHECK(text.find("result      interrupted: grasp stopped at ") != std::string::npos);
@@ -346,7 +346,7 @@ TEST_CASE("a signal during --on-exit release's opening stops the opening at once
   CHECK(outcome.abandoned);
   CHECK(first_request_since(bench, signals[0].frames_before) == kQuickStop);
   const float stopped_mm = bench.sim.width_mm();
-  CHECK(stopped_mm - signals[0].jaws_mm < 0.5f);
+  CHECK(stopped_mm - signals[0].jaws_mm < 0.2f);
   CHECK(stopped_mm < 49.0f);
   const auto [text, status] = printed(outcome, SIGINT);
   CHECK(status == 130);
