@@ -1,7 +1,9 @@
 // The paper's planner: expand the quadtree one level at a time, sample the midlines of every
 // window that holds boundary, and stop at the first level that yields an acceptable,
-// collision-free grasp.
+// collision-free grasp (on a photo, checked against one more level).
 #include "quadgrasp/planner.hpp"
+
+#include <algorithm>
 
 #include "candidate_evaluation.hpp"
 #include "part_handover.hpp"
@@ -13,6 +15,17 @@
 
 namespace quadgrasp {
 namespace {
+
+// Early stopping's levels after the first that yields a grasp: 1 when that level is checked
+// against the next (PlannerConfig::next_level_check), else 0.
+int levels_after_first_grasp(const PlannerConfig& config, const PartSummary& part) {
+  switch (config.next_level_check) {
+    case NextLevelCheck::Always: return 1;
+    case NextLevelCheck::Photos: return part.binary_input || part.median_radius != 0 ? 0 : 1;
+    case NextLevelCheck::Off: break;
+  }
+  return 0;
+}
 
 // Returns false when the work budget ran out part-way through the level.
 bool evaluate_level(Workspace& ws, std::uint32_t begin, std::uint32_t end,
@@ -44,7 +57,8 @@ Status plan_one_part(const ImageView& image, const PlannerConfig& config, Worksp
   std::uint32_t begin = 0, end = ws.windows.count;
   bool found = false, pool_full = false, budget_spent = false;
   float best_cost = 3.0e38f;
-  for (int level = 1; level <= config.max_level && begin < end; ++level) {
+  int last_level = config.max_level;  // lowered by early stopping once a level yields a grasp
+  for (int level = 1; level <= last_level && begin < end; ++level) {
     // Level 1 samples a handful of contacts, and most plans end there: the interior is only
     // worth marking for the deeper levels.
     if (level == 2) mark_interior_blocks(ws.boundary_image(), result.part, ws.interior_blocks);
@@ -58,12 +72,15 @@ Status plan_one_part(const ImageView& image, const PlannerConfig& config, Worksp
     budget_spent = !evaluate_level(ws, begin, end, evaluation, result, config.max_first_contacts,
                                    result.levels[level]);
     if (evaluation.select(level, best_cost)) {
+      if (!found && config.early_stopping)
+        last_level =
+            std::min(config.max_level, level + levels_after_first_grasp(config, result.part));
       found = true;
       best_cost = result.grasp.cost;
     }
     if (observer) observer->phase_done(PlanPhase::Level, level);
     if (pool_full || budget_spent) result.truncated = true;
-    if ((found && config.early_stopping) || pool_full || budget_spent) break;
+    if ((found && level >= last_level) || pool_full || budget_spent) break;
   }
   result.status = found                            ? Status::Ok
                   : budget_spent                   ? Status::BudgetSpent

@@ -2,11 +2,10 @@
 // (docs/algorithm.md, "Early stopping and the result"). Judged on real Cornell crops against the
 // rectangles people drew on them, and on real silhouettes, which must plan as the paper's.
 #include <catch2/catch.hpp>
-#include <cmath>
-#include <cstdio>
 #include <string>
 #include <vector>
 
+#include "cornell_rectangles.hpp"
 #include "planning_fixture.hpp"
 #include "test_pgm.hpp"
 
@@ -15,85 +14,23 @@ using namespace quadgrasp::test;
 
 namespace {
 
-std::string cornell_path(const std::string& name) {
-  return std::string(QUADGRASP_TEST_DATA) + "/images/cornell/" + name;
+bool same_grasp(const Grasp& a, const Grasp& b) {
+  return a.p1.x == b.p1.x && a.p1.y == b.p1.y && a.p2.x == b.p2.x && a.p2.y == b.p2.y &&
+         a.cost == b.cost && a.level == b.level && a.finger_offset_px == b.finger_offset_px;
 }
 
-// The folder's gripper (tests/data/images/cornell/gripper.conf).
-PlannerConfig cornell_config() {
-  PlannerConfig config;
-  config.gripper.max_opening_px = 70;
-  config.gripper.finger_width_px = 23;
-  config.gripper.finger_depth_px = 11.5f;
-  return config;
+bool same_plan(const PlanResult& a, const PlanResult& b) {
+  bool same = a.status == b.status && a.level == b.level && a.candidates == b.candidates &&
+              a.alternative_count == b.alternative_count && a.truncated == b.truncated &&
+              a.rejected.collision == b.rejected.collision &&
+              a.rejected.outside_cone == b.rejected.outside_cone && same_grasp(a.grasp, b.grasp);
+  for (int i = 0; same && i < a.alternative_count; ++i)
+    same = same_grasp(a.alternatives[i], b.alternatives[i]);
+  return same;
 }
-
-using Rectangle = std::vector<Point2f>;  // four corners; corner 0 -> 1 runs along the closing
-
-// The labelled rectangles of NAME_pos.txt: 'x1 y1 ... x4 y4' a line, corners rounded to whole
-// pixels as the dataset's own evaluation does.
-std::vector<Rectangle> labelled_rectangles(const std::string& name) {
-  std::FILE* f = std::fopen(cornell_path(name + "_pos.txt").c_str(), "r");
-  REQUIRE(f != nullptr);
-  std::vector<Rectangle> rectangles;
-  float v[8];
-  while (std::fscanf(f, "%f %f %f %f %f %f %f %f", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
-                     &v[6], &v[7]) == 8) {
-    Rectangle r;
-    for (int k = 0; k < 4; ++k) r.push_back({std::round(v[2 * k]), std::round(v[2 * k + 1])});
-    rectangles.push_back(r);
-  }
-  std::fclose(f);
-  REQUIRE(!rectangles.empty());
-  return rectangles;
-}
-
-// The jaws' footprint of a grasp as the rectangle metric draws it: centred on the contacts'
-// midpoint, |p1p2| plus a finger depth each side along the axis, a finger width across it.
-Rectangle footprint(const Grasp& g, const GripperModel& gripper) {
-  const Point2f d = g.p2 - g.p1;
-  const Point2f a = (1.0f / length(d)) * d;
-  const Point2f n{-a.y, a.x};
-  const Point2f half_along = (0.5f * length(d) + gripper.finger_depth_px) * a;
-  const Point2f half_across = (0.5f * gripper.finger_width_px) * n;
-  return {g.center - half_along - half_across, g.center + half_along - half_across,
-          g.center + half_along + half_across, g.center - half_along + half_across};
-}
-
-float axis_deg(const Rectangle& r) {
-  const float deg = std::atan2(r[1].y - r[0].y, r[1].x - r[0].x) * 57.29578f;
-  return deg < 0 ? deg + 180.0f : deg;
-}
-
-// Intersection over union of the pixels whose centres the two rectangles cover.
-float pixel_iou(const Rectangle& a, const Rectangle& b, int width, int height) {
-  Canvas in_a(width, height), in_b(width, height);
-  in_a.fill_polygon(a, 1);
-  in_b.fill_polygon(b, 1);
-  int both = 0, either = 0;
-  for (std::size_t i = 0; i < in_a.pixels.size(); ++i) {
-    both += in_a.pixels[i] & in_b.pixels[i];
-    either += in_a.pixels[i] | in_b.pixels[i];
-  }
-  return either ? float(both) / float(either) : 0.0f;
-}
-
-// The Cornell rectangle metric: a person's rectangle within 30 degrees of the grasp's axis
-// that overlaps its footprint by more than a quarter (IoU).
-bool matches_a_person(const Grasp& g, const GripperModel& gripper, const std::string& name,
-                      int width, int height) {
-  const Rectangle planned = footprint(g, gripper);
-  for (const Rectangle& label : labelled_rectangles(name)) {
-    const float iou = pixel_iou(planned, label, width, height);
-    UNSCOPED_INFO("label at axis " << axis_deg(label) << " deg: IoU " << iou);
-    if (axis_gap_deg(axis_deg(planned), axis_deg(label)) <= 30.0f && iou > 0.25f) return true;
-  }
-  return false;
-}
-
-
 
 const char* const kWaistJunctionCable[] = {"pcd0112", "pcd0193", "pcd0199"};
+const char* const kCornellCrops[] = {"pcd0100", "pcd0112", "pcd0124", "pcd0193", "pcd0199"};
 
 }  // namespace
 
@@ -123,3 +60,58 @@ TEST_CASE("Cornell photos: the crops that matched before still match") {
   }
 }
 
+TEST_CASE("Next-level check: on a photo the cheaper grasp of the first level with one and the "
+          "level after it is kept") {
+  for (const char* name : kCornellCrops) {
+    CAPTURE(name);
+    const Canvas photo = read_test_pgm(cornell_path(std::string(name) + ".pgm"));
+    PlannerConfig paper = cornell_config();
+    paper.next_level_check = NextLevelCheck::Off;
+    const PlanResult first = plan_on(photo, paper);
+    REQUIRE(first.status == Status::Ok);
+    REQUIRE(!first.part.binary_input);
+    // Its definition: every level down to the one after the first grasp, the cheapest kept.
+    PlannerConfig two_levels = cornell_config();
+    two_levels.early_stopping = false;
+    two_levels.max_level = first.level + 1;
+    const PlanResult expected = plan_on(photo, two_levels);
+    const PlanResult checked = plan_on(photo, cornell_config());
+    CHECK(same_plan(checked, expected));
+    CHECK(checked.level == first.level + 1);
+    CHECK(checked.grasp.cost <= first.grasp.cost);
+  }
+}
+
+TEST_CASE("Next-level check: silhouettes plan exactly as with the paper's early stopping") {
+  struct Case {
+    std::string path;
+    float opening, width, depth;
+  };
+  const std::string data = QUADGRASP_TEST_DATA;
+  std::vector<Case> cases;
+  for (const char* name : {"airplane-01", "human-10"})
+    cases.push_back({data + "/silhouettes/" + name + ".pgm", 64, 10, 6});
+  for (const char* name : {"car-01", "hammer-11", "horseshoe-11", "spoon-11", "pic3-c04"})
+    cases.push_back({data + "/silhouettes/" + name + ".pgm", 160, 24, 12});
+  for (const char* name : {"fish-01", "rabbit-04", "tool-04"})
+    cases.push_back({data + "/images/kimia99/" + name + ".pgm", 64, 10, 6});
+  for (const char* name : {"truck-01", "bottle-01", "horseshoe-11"})
+    cases.push_back({data + "/images/mpeg7/" + name + ".pgm", 160, 24, 12});
+  int changed_when_always = 0;
+  for (const Case& c : cases) {
+    CAPTURE(c.path);
+    const Canvas silhouette = read_test_pgm(c.path);
+    PlannerConfig config;
+    config.gripper.max_opening_px = c.opening;
+    config.gripper.finger_width_px = c.width;
+    config.gripper.finger_depth_px = c.depth;
+    const PlanResult by_default = plan_on(silhouette, config);
+    REQUIRE(by_default.part.binary_input);
+    config.next_level_check = NextLevelCheck::Off;
+    CHECK(same_plan(by_default, plan_on(silhouette, config)));
+    // The comparison can tell: checking every frame changes some of these plans.
+    config.next_level_check = NextLevelCheck::Always;
+    changed_when_always += !same_plan(by_default, plan_on(silhouette, config));
+  }
+  CHECK(changed_when_always > 0);
+}

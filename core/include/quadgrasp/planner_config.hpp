@@ -61,6 +61,18 @@ struct SegmentationConfig {
   PartSelection part;
 };
 
+// Whether the first level that yields a grasp is checked against the next one before the search
+// stops (docs/algorithm.md, "Early stopping and the result"): the paper's early stopping returns
+// the best of that level, "even though a better grasp point would likely have been found on the
+// next quadtree expansion" (its Fig. 6). When checked, the cheaper grasp of the two levels wins.
+enum class NextLevelCheck : std::uint8_t {
+  Photos,  // only when the part was thresholded from a grey photo (not a 0/x silhouette) that
+           // needed no noise clean-up: the next level's smaller windows sample finer outline
+           // detail, which on a cleaned frame is still partly noise
+  Off,     // never: the paper's early stopping
+  Always,  // every frame
+};
+
 // A parallel-jaw gripper seen from above, in pixels of the frame.
 struct GripperModel {
   float max_opening_px = 160.0f;  // widest jaw opening
@@ -95,6 +107,7 @@ struct PlannerConfig {
   float contact_band_px = 1.5f;       // finger band at the contact not checked for collision
   int max_level = 10;                 // deepest quadtree level searched (1 = bounding box)
   bool early_stopping = true;         // stop at the first level with a grasp (the paper)
+  NextLevelCheck next_level_check = NextLevelCheck::Photos;  // with early stopping only
   // When centred pads collide, slide both along the jaw (the paper's off-centre grasp,
   // section III), up to half the finger width less 1 px. False: centred pads only.
   bool off_centre_fingers = true;
