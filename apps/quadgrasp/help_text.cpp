@@ -27,6 +27,10 @@ namespace quadgrasp::cli {
   "  --weights a,b,c     cost weights of curvature, parallelism, centre distance\n"            \
   "                      (default 0.45,0.40,0.15)\n"                                           \
   "  --max-level N       deepest quadtree level searched, 1..12 (default 10)\n"                \
+  "  --next-level-check photos|off|always  search one level past the first that yields\n"    \
+  "                      a grasp and keep the cheaper: on photos that needed no noise\n"      \
+  "                      clean-up, never (the paper's early stopping) or on every frame\n"   \
+  "                      (default photos)\n"                                                  \
   "  --alternatives K    runner-up grasps to report, 0..4 (default 4)\n"                       \
   "  --exhaustive        try every boundary pixel instead of the quadtree (slow reference)\n"  \
   "  --calibration FILE  image pixels to robot millimetres (quadgrasp calibrate writes it):\n" \

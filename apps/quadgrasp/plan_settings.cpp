@@ -61,6 +61,13 @@ Polarity parse_polarity(const Setting& s) {
   throw CliError(name_of(s) + ": '" + s.value + "' is not one of auto, brighter, darker");
 }
 
+NextLevelCheck parse_next_level_check(const Setting& s) {
+  if (s.value == "photos") return NextLevelCheck::Photos;
+  if (s.value == "off") return NextLevelCheck::Off;
+  if (s.value == "always") return NextLevelCheck::Always;
+  throw CliError(name_of(s) + ": '" + s.value + "' is not one of photos, off, always");
+}
+
 void parse_threshold(const Setting& s, SegmentationConfig& segmentation) {
   if (s.value == "otsu") {
     segmentation.threshold_mode = ThresholdMode::Otsu;
@@ -172,6 +179,8 @@ void apply(const Setting& s, PlanSettings& settings, Lengths& lengths) {
     const double bound = parse_number(name_of(s), s.value);
     if (bound <= 0.0) throw CliError(name_of(s) + ": " + s.value + " must be more than zero");
     c.acceptance_bound = float(bound);
+  } else if (k == "next-level-check") {
+    c.next_level_check = parse_next_level_check(s);
   } else if (k == "max-level") {
     c.max_level = int(parse_integer(name_of(s), s.value, 1, kMaxLevels));
   } else if (k == "min-area") {
@@ -235,7 +244,8 @@ const std::vector<std::string>& planner_setting_keys() {
       "max-opening", "finger-width", "finger-depth", "clearance",    "threshold",
       "polarity",    "bound",        "weights",      "max-level",    "alternatives",
       "mm-per-px",   "downscale",    "calibration",
-      "min-area",    "median",       "part",         "roi",          "part-fallbacks"};
+      "min-area",    "median",       "part",         "roi",          "part-fallbacks",
+      "next-level-check"};
   return keys;
 }
 

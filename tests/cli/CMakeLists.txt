@@ -11,6 +11,7 @@ if(TARGET quadgrasp_host AND TARGET quadgrasp)
     cli_newcomer_test.cpp
     cli_downscale_test.cpp
     cli_calibration_test.cpp
+    cli_next_level_test.cpp
   )
   target_link_libraries(quadgrasp_cli_tests PRIVATE quadgrasp_host quadgrasp_test_main)
   target_include_directories(quadgrasp_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../host)
