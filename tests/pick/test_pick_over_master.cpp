@@ -283,6 +283,12 @@ TEST_CASE("SIGTERM during the close with --on-exit release: the jaws do not open
   const std::size_t from = signals[0].frames_before;
   CHECK(first_request_since(bench, from) == kQuickStop);
   CHECK(count_since(bench, from, kTargetPosition) == 0);  // no opening to 45 mm
+  // Disabled by Disable Voltage (Shutdown would leave Quick Stop Active on), then told not to
+  // react to our silence.
+  CHECK(count_since(bench, from, "60C#2B40600000000000") == 1);
+  CHECK(count_since(bench, from, "60C#2B40600006000000") == 0);
+  CHECK(count_since(bench, from, kNoAbortAction) == 1);
+  CHECK(count_since(bench, from, kConsumerOff) == 1);
   CHECK(outcome.left);
   const float stopped_mm = bench.sim.width_mm();
   CHECK(stopped_mm > 31.5f);
