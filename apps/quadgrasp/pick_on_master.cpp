@@ -45,7 +45,7 @@ int print_can_pick(const CanPickOutcome& outcome, int stop_signal) {
   const char* policy = canopen::exit_policy_name(outcome.exit.policy);
   if (outcome.abandoned) {
     std::printf("on exit     %s abandoned: a stop signal came during it; the drive was quick-stopped "
-                "again and its consumer still watches for this program\n",
+                "and its consumer still watches for this program\n",
                 policy);
     return interrupted_exit_status(stop_signal);
   }
