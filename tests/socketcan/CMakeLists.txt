@@ -6,6 +6,7 @@ if(TARGET quadgrasp_socketcan)
     test_motion.cpp
     test_random_frames.cpp
     test_fd_transport.cpp
+    test_signal_wait.cpp
     test_end_to_end.cpp
     test_leave.cpp
     test_supervision.cpp
