@@ -14,6 +14,7 @@
 
 #include "candump_text.hpp"
 #include "quadgrasp/socketcan/can_gripper_session.hpp"
+#include "transport_pair.hpp"
 #include "quadgrasp/socketcan/socketcan_transport.hpp"
 
 using namespace quadgrasp;
@@ -22,15 +23,7 @@ using socketcan::FdCanTransport;
 
 namespace {
 
-struct Pair {
-  Pair() {
-    int fds[2];
-    REQUIRE(socketpair(AF_UNIX, SOCK_SEQPACKET, 0, fds) == 0);
-    a.reset(fds[0]);
-    b.reset(fds[1]);
-  }
-  FdCanTransport a, b;
-};
+using Pair = test::TransportPair;
 
 }  // namespace
 

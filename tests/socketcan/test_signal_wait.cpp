@@ -12,6 +12,7 @@
 
 #include "bus_bench.hpp"
 #include "quadgrasp/socketcan/can_gripper_session.hpp"
+#include "transport_pair.hpp"
 #include "quadgrasp/socketcan/monotonic_clock.hpp"
 
 using namespace quadgrasp;
@@ -50,15 +51,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-struct Pair {
-  Pair() {
-    int fds[2];
-    REQUIRE(socketpair(AF_UNIX, SOCK_SEQPACKET, 0, fds) == 0);
-    a.reset(fds[0]);
-    b.reset(fds[1]);
-  }
-  FdCanTransport a, b;
-};
+using Pair = test::TransportPair;
 
 }  // namespace
 
