@@ -6,13 +6,15 @@
 
 namespace quadgrasp::cli {
 
+// In the order of pick_settings.cpp's table, which checks at compile time that they agree.
+inline constexpr const char* kPickSettingKeys[] = {
+    "speed",          "force",          "epsilon",              "timeout-ms",
+    "on-exit",        "release-width",  "stroke",               "counts-per-mm",
+    "max-speed",      "acceleration",   "homing-method",        "homing-speed",
+    "sdo-timeout-ms", "heartbeat-timeout-ms", "drive-consumer-timeout-ms"};
+
 inline bool is_pick_setting_key(const std::string& key) {
-  static const char* const kKeys[] = {
-      "speed",         "force",         "epsilon",      "timeout-ms",    "on-exit",
-      "release-width", "stroke",        "counts-per-mm", "max-speed",    "acceleration",
-      "homing-method", "homing-speed",  "sdo-timeout-ms", "heartbeat-timeout-ms",
-      "drive-consumer-timeout-ms"};
-  for (const char* k : kKeys)
+  for (const char* k : kPickSettingKeys)
     if (key == k) return true;
   return false;
 }

@@ -1,6 +1,7 @@
 #include "pick_settings.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <cstdint>
 #include <cstdio>
 
@@ -40,7 +41,7 @@ struct Key {
 };
 
 // One row per setting: its name on the command line (--name) and in a config file (name = ...).
-const Key kKeys[] = {
+constexpr Key kKeys[] = {
     {"speed", [](const Setting& s, PickSettings& p) { p.speed_mm_s = positive(s); }},
     {"force",
      [](const Setting& s, PickSettings& p) {
@@ -63,6 +64,22 @@ const Key kKeys[] = {
     {"drive-consumer-timeout-ms",
      [](const Setting& s, PickSettings& p) { p.drive.drive_consumer_timeout_ms = whole<std::uint16_t>(s, 1, 60000); }},
 };
+
+constexpr bool same_text(const char* a, const char* b) {
+  for (; *a != '\0' && *a == *b; ++a, ++b) {
+  }
+  return *a == *b;
+}
+
+// plan, batch and the bench skip a shared config file's pick keys by kPickSettingKeys, which
+// must name exactly this table's rows.
+constexpr bool table_matches_key_list() {
+  if (std::size(kKeys) != std::size(kPickSettingKeys)) return false;
+  for (std::size_t i = 0; i < std::size(kKeys); ++i)
+    if (!same_text(kKeys[i].name, kPickSettingKeys[i])) return false;
+  return true;
+}
+static_assert(table_matches_key_list(), "pick_setting_keys.hpp must list this table's keys, in its order");
 
 const Key* find_key(const std::string& name) {
   for (const Key& key : kKeys)
