@@ -54,6 +54,11 @@ foreach(name config_file_fuzzer calibration_file_fuzzer pairs_file_fuzzer)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE cli_files_fuzzed)
 endforeach()
+# The config file's pick keys resolve against the CANopen master's configuration checks.
+target_sources(config_file_fuzzer PRIVATE ${cli_dir}/pick_settings.cpp
+               ${product}/canopen/src/master_config.cpp ${product}/canopen/src/texts.cpp)
+target_include_directories(config_file_fuzzer PRIVATE ${product}/canopen/include
+                           ${product}/hal/include)
 
 # The CANopen master and the simulated drive on canopen/sim's in-memory bus, built as the
 # product builds them (no exceptions, no RTTI).

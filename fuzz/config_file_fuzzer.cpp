@@ -5,7 +5,9 @@
 //    keys, each naming its line; written back as `key = value` lines they read the same;
 //  - the same bytes give the same answer;
 //  - planner settings the command line accepts resolve to a configuration the planner
-//    validates, every value within its documented range.
+//    validates, every value within its documented range;
+//  - pick settings (the gripper keys) accepted for --can are within their ranges and fit the
+//    drive's 32-bit objects; a refusal is one line naming the setting.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -15,6 +17,7 @@
 #include "cli_fuzz_promises.hpp"
 #include "config_file.hpp"
 #include "pick_setting_keys.hpp"
+#include "pick_settings.hpp"
 #include "plan_settings.hpp"
 
 namespace {
@@ -97,6 +100,32 @@ void require_settings_in_range(const std::vector<Setting>& settings) {
   }
 }
 
+// The pick keys given as "--key value", resolved for --can (the stricter of the two: the
+// values are also checked against each other and the drive's objects).
+void require_pick_settings_in_range(const std::vector<Setting>& settings) {
+  PickSettingsBuilder builder;
+  try {
+    for (const Setting& s : settings) {
+      if (!is_pick_setting_key(s.key)) continue;
+      Arguments value({s.value});
+      require(builder.take("--" + s.key, value));
+    }
+    const PickSettings pick = builder.resolve("", true);
+    require(pick.speed_mm_s > 0.0f && pick.speed_mm_s <= pick.drive.max_speed_mm_s);
+    require(pick.force > 0.0f && pick.force <= 1.0f);
+    require(pick.epsilon_mm >= 0.0f && pick.timeout_ms >= 1);
+    require(!pick.release_width_mm || (*pick.release_width_mm >= 0.0f &&
+                                       *pick.release_width_mm <= pick.drive.max_width_mm));
+    require(pick.drive.counts_per_mm > 0.0f && pick.drive.max_width_mm > 0.0f);
+    require(double(pick.drive.max_width_mm) * pick.drive.counts_per_mm <= 2147483647.0);
+    require(canopen::config_problem(pick.drive) == nullptr);
+  } catch (const CliError& e) {
+    require(e.status == kExitBadInput);
+    const std::string message = e.what();
+    require(!message.empty() && message.find('\n') == std::string::npos);
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -107,5 +136,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   require_well_formed(first.value);
   require_round_trip(first.value);
   require_settings_in_range(first.value);
+  require_pick_settings_in_range(first.value);
   return 0;
 }
