@@ -31,7 +31,11 @@ StopOnSignal::StopOnSignal() {
   sigaction(SIGTERM, &action, &previous_term);
 }
 
+// Once a stop was asked for, the program is on its way out with that signal's status: the
+// handler stays, so that a second signal just after the first (a double Ctrl-C, a supervisor's
+// SIGTERM after it) cannot end the program with another status on the way.
 StopOnSignal::~StopOnSignal() {
+  if (received != 0) return;
   sigaction(SIGINT, &previous_int, nullptr);
   sigaction(SIGTERM, &previous_term, nullptr);
 }

@@ -10,7 +10,7 @@ namespace quadgrasp::cli {
 class StopOnSignal {
  public:
   StopOnSignal();   // installs the handler, the count starts at zero
-  ~StopOnSignal();  // restores the handlers that were there before
+  ~StopOnSignal();  // restores the handlers that were there before, unless a signal came
   StopOnSignal(const StopOnSignal&) = delete;
   StopOnSignal& operator=(const StopOnSignal&) = delete;
 };

@@ -29,3 +29,10 @@ if(TARGET quadgrasp_host AND TARGET quadgrasp)
   add_dependencies(quadgrasp_cli_tests quadgrasp)
   catch_discover_tests(quadgrasp_cli_tests)
 endif()
+
+# The CLI's stop-signal guard on its own, in its own process (it changes the signal handlers).
+add_executable(quadgrasp_stop_signal_tests stop_signals_test.cpp
+               ${PROJECT_SOURCE_DIR}/apps/quadgrasp/stop_signals.cpp)
+target_include_directories(quadgrasp_stop_signal_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/quadgrasp)
+target_link_libraries(quadgrasp_stop_signal_tests PRIVATE quadgrasp_test_main)
+catch_discover_tests(quadgrasp_stop_signal_tests TEST_PREFIX "cli-unit/")
