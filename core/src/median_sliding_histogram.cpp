@@ -10,8 +10,6 @@
 namespace quadgrasp {
 namespace {
 
-int clamped(int v, int high) { return v < 0 ? 0 : v > high ? high : v; }
-
 // The window's histogram, in 16 coarse bins of 16 grey levels as well, and its median: the
 // smallest grey m with more than `half` of the window at or below it; `below` counts the
 // window's pixels under m. The median moves a coarse bin at a time where it can, so a noisy
@@ -60,7 +58,7 @@ struct WindowRows {
   const std::uint8_t* rows[2 * kMaxMedianRadius + 1];
   int count;
   WindowRows(const ImageView& image, int y, int radius) : rows(), count(2 * radius + 1) {
-    for (int k = 0; k < count; ++k) rows[k] = image.row(clamped(y - radius + k, image.height - 1));
+    for (int k = 0; k < count; ++k) rows[k] = image.row(clamped_index(y - radius + k, image.height - 1));
   }
 };
 
@@ -81,12 +79,12 @@ void median_by_sliding_histogram(const ImageView& image, int radius, const Mutab
     const WindowRows window_rows(image, y, radius);
     SlidingMedian window;
     window.half = side * side / 2;
-    for (int dx = -radius; dx <= radius; ++dx) add_column(window_rows, clamped(dx, last), window);
+    for (int dx = -radius; dx <= radius; ++dx) add_column(window_rows, clamped_index(dx, last), window);
     std::uint8_t* row = out.row(y);
     for (int x = 0; x < image.width; ++x) {
       row[x] = window.settle();
-      remove_column(window_rows, clamped(x - radius, last), window);
-      add_column(window_rows, clamped(x + radius + 1, last), window);
+      remove_column(window_rows, clamped_index(x - radius, last), window);
+      add_column(window_rows, clamped_index(x + radius + 1, last), window);
     }
   }
 }

@@ -92,8 +92,6 @@ void run_network(ByteVector* slots, std::index_sequence<E...>) {
   (exchange(kNetwork<Values>.exchanges[E]), ...);
 }
 
-int clamped(int v, int high) { return v < 0 ? 0 : v > high ? high : v; }
-
 // The medians of the 16 pixels from x0 on, whose windows' rows are `rows`; columns outside the
 // frame are read as the nearest edge column, through a copy of the window's rows.
 template <int Radius>
@@ -109,7 +107,7 @@ void median_of_lanes(const std::uint8_t* const* rows, int width, int x0, std::ui
       first[k] = rows[k] + x0 - Radius;
       continue;
     }
-    for (int i = 0; i < kSpan; ++i) edge_copy[k][i] = rows[k][clamped(x0 - Radius + i, width - 1)];
+    for (int i = 0; i < kSpan; ++i) edge_copy[k][i] = rows[k][clamped_index(x0 - Radius + i, width - 1)];
     first[k] = edge_copy[k];
   }
   ByteVector slots[SelectionNetwork<kValues>::kWires];
@@ -126,7 +124,7 @@ void median_rows(const ImageView& image, const MutableImageView& out) {
   constexpr int kSide = 2 * Radius + 1;
   for (int y = 0; y < image.height; ++y) {
     const std::uint8_t* rows[kSide];
-    for (int k = 0; k < kSide; ++k) rows[k] = image.row(clamped(y - Radius + k, image.height - 1));
+    for (int k = 0; k < kSide; ++k) rows[k] = image.row(clamped_index(y - Radius + k, image.height - 1));
     for (int x0 = 0; x0 < image.width; x0 += kLanes)
       median_of_lanes<Radius>(rows, image.width, x0, out.row(y));
   }

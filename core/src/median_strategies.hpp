@@ -6,6 +6,9 @@
 
 namespace quadgrasp {
 
+// A window's row or column index held inside [0, high]: both strategies clamp at the edges so.
+inline int clamped_index(int v, int high) { return v < 0 ? 0 : v > high ? high : v; }
+
 // Huang's sliding histogram: a few updates a pixel whatever the radius, scalar code.
 void median_by_sliding_histogram(const ImageView& image, int radius, const MutableImageView& out);
 
