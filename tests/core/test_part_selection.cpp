@@ -114,6 +114,42 @@ TEST_CASE("Part choice: after a hand-over without a grasp, result and workspace 
   CHECK(workspace_difference(shared_workspace(), reference_workspace()) == "");
 }
 
+// A budget too small for the square's search but enough for the bar's level 1.
+PlannerConfig small_budget() {
+  PlannerConfig config;
+  config.max_first_contacts = 12;
+  return config;
+}
+
+TEST_CASE("Part choice: a part whose work budget ran out hands over to the next in order") {
+  const PlanResult square_alone = plan_on(wide_square_and_bar(), [] {
+    PlannerConfig config = small_budget();
+    config.part_fallbacks = 0;
+    return config;
+  }());
+  REQUIRE(square_alone.status == Status::BudgetSpent);
+  const PlanResult r = plan_on(wide_square_and_bar(), small_budget());
+  REQUIRE(r.status == Status::Ok);
+  CHECK(r.part.rank == 1);
+  CHECK(centroid_near(r, 500, 240));
+}
+
+TEST_CASE("Part choice: when every part spends its budget the result describes the first choice") {
+  Workspace& alone_workspace = reference_workspace();
+  PlannerConfig alone = small_budget();
+  alone.part_fallbacks = 0;
+  PlanResult first;
+  plan(two_wide_squares().view(), alone, alone_workspace, first);
+  REQUIRE(first.status == Status::BudgetSpent);
+  PlanResult r;
+  plan(two_wide_squares().view(), small_budget(), shared_workspace(), r);
+  CHECK(r.status == Status::BudgetSpent);
+  CHECK(r.part.rank == 0);
+  CHECK(centroid_near(r, 170, 240));
+  CHECK(result_difference(r, first) == "");
+  CHECK(workspace_difference(shared_workspace(), alone_workspace) == "");
+}
+
 TEST_CASE("Part choice: largest by default, nearest to a point on request") {
   const PlanResult largest = plan_on(two_bars());
   REQUIRE(largest.status == Status::Ok);

@@ -73,6 +73,10 @@ TEST_CASE("Scene: the chosen result is plan()'s, hand-over included, and the wor
   two_squares.fill_rectangle(170, 240, 240, 240, 0);
   two_squares.fill_rectangle(480, 240, 200, 200, 0);
   check_chosen_is_plans(two_squares, Status::NoGrasp);  // none has: the first choice
+  PlannerConfig small_budget;
+  small_budget.max_first_contacts = 12;  // the squares spend it, the bars' level 1 does not
+  check_chosen_is_plans(square_two_bars_and_clipped(), Status::Ok, small_budget);
+  check_chosen_is_plans(two_squares, Status::BudgetSpent, small_budget);
 }
 
 TEST_CASE("Scene: with a later first choice, or one beyond the parts, the chosen result is still "
