@@ -93,7 +93,7 @@ Status plan_one_part(const ImageView& image, const PlannerConfig& config, Worksp
 }  // namespace
 
 // A part without a grasp hands over to the next in order; when none of them has one, the first
-// choice's result is the answer, so a NoGrasp always describes the part the user chose. It is
+// choice's result is the answer, so a failed plan always describes the part the user chose. It is
 // kept, not planned again: only its workspace is restored, without a second search.
 Status plan(const ImageView& image, const PlannerConfig& config, Workspace& ws,
             PlanResult& result, PlanObserver* observer) {
@@ -107,7 +107,7 @@ Status plan(const ImageView& image, const PlannerConfig& config, Workspace& ws,
     ++rank;
     plan_one_part(image, next, ws, result, observer);
   }
-  if (result.status == Status::NoGrasp) {
+  if (found_no_grasp(result.status)) {
     restore_workspace(image, config, first, ws, result, observer);
     result = first;
   }

@@ -27,7 +27,7 @@ class HandoverChoice {
     if (rank == config_.segmentation.part.rank) {
       take(planned, rank);
     } else if (following_) {
-      if (planned.status != Status::NoGrasp) take(planned, rank);
+      if (!found_no_grasp(planned.status)) take(planned, rank);
     } else {
       return;
     }
