@@ -79,6 +79,8 @@ TEST_CASE("every bad option value is exit 2 and one line naming the option", "[c
       {{"--max-level", "0"}, "--max-level: 0 is out of range (1..12)"},
       {{"--max-level", "13"}, "--max-level: 13 is out of range (1..12)"},
       {{"--max-level", "2.5"}, "--max-level: '2.5' is not a whole number"},
+      {{"--max-contacts", "0"}, "--max-contacts: 0 is out of range (1..1000000)"},
+      {{"--max-contacts", "many"}, "--max-contacts: 'many' is not a whole number"},
       {{"--alternatives", "5"}, "--alternatives: 5 is out of range (0..4)"},
       {{"--alternatives", "many"}, "--alternatives: 'many' is not a whole number"},
       {{"--threshold", "300"}, "--threshold: '300' is not otsu or a grey level 0..254"},

@@ -204,7 +204,8 @@ TEST_CASE("help for every command and the version", "[cli]") {
   for (const char* option :
        {"--json", "--overlay", "--overlay-windows", "--encoded", "--max-opening",
         "--finger-width", "--finger-depth", "--clearance", "--threshold", "--polarity", "--bound",
-        "--weights", "--max-level", "--alternatives", "--config", "--mm-per-px", "Exit status"})
+        "--weights", "--max-level", "--max-contacts", "--alternatives", "--config", "--mm-per-px",
+        "Exit status"})
     CHECK(plan_help.out.find(option) != std::string::npos);
   const CliRun version = run_cli({"--version"}, dir);
   CHECK(version.status == 0);
@@ -258,6 +259,26 @@ TEST_CASE("no grasp and a clipped part are exit 1 with the status that says why"
   CHECK(panel.status == 1);
   CHECK(parse_json(panel.out)["status"].text == "clipped");
   CHECK(parse_json(panel.out)["grasp"].is_null());
+}
+
+TEST_CASE("--max-contacts bounds the search: a part that spends it is budget_spent, exit 1",
+          "[cli][plan]") {
+  ScratchDir dir;
+  const std::string disc = data("images/mpeg7/hcircle-01.pgm");
+  const std::string gripper = data("images/mpeg7/gripper.conf");
+  const CliRun whole = run_cli({"plan", disc, "--json", "--config", gripper}, dir);
+  REQUIRE(parse_json(whole.out)["status"].text == "no_grasp");
+  const double searched = parse_json(whole.out)["candidates"].number;
+  REQUIRE(searched > 20);
+  const CliRun cut = run_cli({"plan", disc, "--json", "--config", gripper, "--max-contacts", "20"},
+                             dir);
+  CHECK(cut.status == 1);
+  CHECK(parse_json(cut.out)["status"].text == "budget_spent");
+  CHECK(parse_json(cut.out)["candidates"].number == 20);
+  write_bytes(dir.file("budget.conf"), "max-contacts = 20\n");
+  const CliRun from_file = run_cli({"plan", disc, "--json", "--config", dir.file("budget.conf")},
+                                   dir);
+  CHECK(parse_json(from_file.out)["candidates"].number == 20);
 }
 
 TEST_CASE("every rejection count is in the JSON and the summary, no_normal included",
