@@ -219,7 +219,7 @@ options:
   --max-opening L  --finger-width L  --finger-depth L  --clearance L
                        the gripper, in pixels (defaults 160, 24, 12, 2) or, with
                        --mm-per-px S, in millimetres (40mm), as quadgrasp plan takes them
-  --threshold, --polarity, --bound, --weights, --max-level, --alternatives
+  --threshold, --polarity, --bound, --weights, --max-level, --max-contacts, --alternatives
                        the planner's settings, as quadgrasp plan takes them
   --config FILE        the settings from a cell's config file (the command line wins)
 

@@ -12,6 +12,10 @@
 namespace quadgrasp::cli {
 namespace {
 
+// --max-contacts: a plan never examines more contacts than its part has boundary pixels (at most
+// 28,672 at 1024x1024), so this is no limit in practice, and it keeps the number in 32 bits.
+constexpr long kMostContacts = 1000000;
+
 struct Length {
   double value = 0.0;
   bool millimetres = false;
@@ -183,6 +187,8 @@ void apply(const Setting& s, PlanSettings& settings, Lengths& lengths) {
     c.next_level_check = parse_next_level_check(s);
   } else if (k == "max-level") {
     c.max_level = int(parse_integer(name_of(s), s.value, 1, kMaxLevels));
+  } else if (k == "max-contacts") {
+    c.max_first_contacts = std::uint32_t(parse_integer(name_of(s), s.value, 1, kMostContacts));
   } else if (k == "min-area") {
     c.segmentation.min_part_area_px =
         std::uint32_t(parse_integer(name_of(s), s.value, 1, long(kMaxPixels)));
@@ -242,7 +248,8 @@ std::string combination_problem(const PlannerConfig& c) {
 const std::vector<std::string>& planner_setting_keys() {
   static const std::vector<std::string> keys = {
       "max-opening", "finger-width", "finger-depth", "clearance",    "threshold",
-      "polarity",    "bound",        "weights",      "max-level",    "alternatives",
+      "polarity",    "bound",        "weights",      "max-level",    "max-contacts",
+      "alternatives",
       "mm-per-px",   "downscale",    "calibration",
       "min-area",    "median",       "part",         "roi",          "part-fallbacks",
       "next-level-check"};

@@ -261,7 +261,7 @@ TEST_CASE("no grasp and a clipped part are exit 1 with the status that says why"
   CHECK(parse_json(panel.out)["grasp"].is_null());
 }
 
-TEST_CASE("--max-contacts bounds the search: a part that spends it is budget_spent, exit 1",
+TEST_CASE("the work budget --max-contacts: a part that spends it is no_grasp (budget_spent), exit 1",
           "[cli][plan]") {
   ScratchDir dir;
   const std::string disc = data("images/mpeg7/hcircle-01.pgm");
@@ -273,7 +273,8 @@ TEST_CASE("--max-contacts bounds the search: a part that spends it is budget_spe
   const CliRun cut = run_cli({"plan", disc, "--json", "--config", gripper, "--max-contacts", "20"},
                              dir);
   CHECK(cut.status == 1);
-  CHECK(parse_json(cut.out)["status"].text == "budget_spent");
+  CHECK(parse_json(cut.out)["status"].text == "no_grasp");
+  CHECK(parse_json(cut.out)["detail"].text == "budget_spent");
   CHECK(parse_json(cut.out)["candidates"].number == 20);
   write_bytes(dir.file("budget.conf"), "max-contacts = 20\n");
   const CliRun from_file = run_cli({"plan", disc, "--json", "--config", dir.file("budget.conf")},
