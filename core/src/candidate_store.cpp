@@ -4,9 +4,21 @@
 #include <cmath>
 
 namespace quadgrasp {
+namespace {
+
+// floor(cost * 100), as a float. Sorting a level's candidates compares thousands of pairs, and
+// without SSE4.1 std::floor is a long sequence: for the usual costs, 0 to 2^23 steps, truncation
+// is the same floor, exactly (-0 becomes +0, which compares equal).
+float cost_step(float cost) {
+  const float scaled = cost * 100.0f;
+  if (scaled >= 0.0f && scaled < 8388608.0f) return static_cast<float>(static_cast<int>(scaled));
+  return std::floor(scaled);
+}
+
+}  // namespace
 
 bool cheaper(const Candidate& a, const Candidate& b) {
-  const float step_a = std::floor(a.cost * 100.0f), step_b = std::floor(b.cost * 100.0f);
+  const float step_a = cost_step(a.cost), step_b = cost_step(b.cost);
   if (step_a != step_b) return step_a < step_b;
   if (a.contacts.width != b.contacts.width) return a.contacts.width < b.contacts.width;
   if (a.cost != b.cost) return a.cost < b.cost;

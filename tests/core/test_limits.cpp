@@ -3,8 +3,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "candidate_evaluation.hpp"
+#include "candidate_store.hpp"
 #include "drawn_comb.hpp"
 #include "planning_fixture.hpp"
 #include "quadgrasp/finger_collision.hpp"
@@ -100,6 +102,38 @@ TEST_CASE("with early stopping off, a cheaper grasp of a later level is not skip
   REQUIRE(evaluation.select(3, best_of_earlier_levels));
   CHECK(result.grasp.cost == Approx(0.301f));
   CHECK(result.grasp.level == 3);
+}
+
+TEST_CASE("candidates are ordered by whole 0.01 steps of cost, as floor(cost * 100) counts them") {
+  // cheaper() floors by truncation where that is exact; it must order every cost as floor does,
+  // at the steps' edges, below 0 and beyond the range truncation covers.
+  const auto by_floor = [](const Candidate& a, const Candidate& b) {
+    const float step_a = std::floor(a.cost * 100.0f), step_b = std::floor(b.cost * 100.0f);
+    if (step_a != step_b) return step_a < step_b;
+    if (a.contacts.width != b.contacts.width) return a.contacts.width < b.contacts.width;
+    return a.cost < b.cost;
+  };
+  const float inf = std::numeric_limits<float>::infinity();
+  const float costs[] = {0.0f, -0.0f, 0.3f, 0.31f, 0.2999999f, 0.3000001f, -0.001f, -0.01f, -0.5f,
+                         83886.07f, 83886.08f, 83886.09f, 1.0e7f, 3.0e9f, -3.0e9f, inf, -inf};
+  // Each cost as it is and one float either side.
+  const auto nudged = [&](float cost, int side) {
+    return side == 0 ? cost : std::nextafter(cost, side < 0 ? -inf : inf);
+  };
+  long compared = 0;
+  for (float cost_a : costs)
+    for (float cost_b : costs)
+      for (int side_a = -1; side_a <= 1; ++side_a)
+        for (int side_b = -1; side_b <= 1; ++side_b) {
+          // Widths differ, so that the step alone decides unless the steps are equal.
+          const Candidate wide = candidate_across(0.0f, 30.0f, 5.0f, nudged(cost_a, side_a));
+          const Candidate narrow = candidate_across(0.0f, 20.0f, 5.0f, nudged(cost_b, side_b));
+          INFO("costs " << wide.cost << " and " << narrow.cost);
+          REQUIRE(cheaper(wide, narrow) == by_floor(wide, narrow));
+          REQUIRE(cheaper(narrow, wide) == by_floor(narrow, wide));
+          ++compared;
+        }
+  CHECK(compared == 17 * 17 * 9);
 }
 
 TEST_CASE("a frame without a part reports a finite centroid") {
