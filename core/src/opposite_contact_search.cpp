@@ -51,6 +51,18 @@ float reach_in_frame(const ImageView& image, Point2f origin, Point2f direction) 
   return reach;
 }
 
+// True when every point of the ray (a unit direction) up to `distance` along it has its nearest
+// pixel in the frame, by a full pixel more than the rounding of the steps' points: then no step
+// that far reaches the frame's edge.
+bool frame_out_of_reach(const ImageView& image, Point2f origin, Point2f direction,
+                        float distance) {
+  const float reach_x = distance * std::fabs(direction.x) + 1.0f;
+  const float reach_y = distance * std::fabs(direction.y) + 1.0f;
+  return origin.x - reach_x >= -0.5f && origin.y - reach_y >= -0.5f &&
+         origin.x + reach_x <= float(image.width) - 0.5f &&
+         origin.y + reach_y <= float(image.height) - 0.5f;
+}
+
 // Where a ray leaves a square of interior blocks, with the divisions done once per ray.
 class InteriorCrossing {
  public:
@@ -109,10 +121,18 @@ int first_step_past(float limit, float step, bool strictly, int cap) {
 float first_exit(const ImageView& image, const InteriorBlocks* interior, Point2f origin,
                  Point2f direction, float step, float reach) {
   constexpr int kNoCap = 1 << 30;  // the frame is crossed in far fewer steps
-  const int out_of_frame =
-      first_step_past(reach_in_frame(image, origin, direction) - 0.01f, step, false, kNoCap);
-  // Capped just past the frame: an opening wider than the frame leaves the frame first.
-  const int beyond_reach = first_step_past(reach + step, step, true, out_of_frame + 1);
+  int out_of_frame, beyond_reach;
+  if (frame_out_of_reach(image, origin, direction, reach + 2.0f * step)) {
+    // Most rays: the frame's edge is no step's concern, and finding it would cost two divisions
+    // and a search, per ray. The step found is the capped search's, as the cap cannot bind.
+    beyond_reach = first_step_past(reach + step, step, true, kNoCap);
+    out_of_frame = beyond_reach;  // or later: the same steps, the same answer
+  } else {
+    out_of_frame =
+        first_step_past(reach_in_frame(image, origin, direction) - 0.01f, step, false, kNoCap);
+    // Capped just past the frame: an opening wider than the frame leaves the frame first.
+    beyond_reach = first_step_past(reach + step, step, true, out_of_frame + 1);
+  }
   const int last = (beyond_reach < out_of_frame ? beyond_reach : out_of_frame) - 1;
   const InteriorCrossing crossing(origin, direction, step);
   for (int k = 1; k <= last; ++k) {

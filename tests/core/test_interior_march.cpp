@@ -1,13 +1,16 @@
 // The march's jumps through interior blocks must change its time and nothing else: every
 // contact found with the blocks is bit for bit the one found by reading every step.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "planning_fixture.hpp"
 #include "quadgrasp/interior_blocks.hpp"
 #include "quadgrasp/opposite_contact_search.hpp"
+#include "quadgrasp/search_limits.hpp"
 #include "test_pgm.hpp"
 
 using namespace quadgrasp;
@@ -101,4 +104,47 @@ TEST_CASE("the march with interior blocks finds bit for bit the contacts of the 
     }
   }
   CHECK(compared > 10000);
+}
+
+TEST_CASE("a march through a part that fills the frame leaves the frame, never reads past it") {
+  // The frame is a window of a larger buffer whose pixels around it are background: a march
+  // that read past the frame's edge would find the part ending there, not the frame.
+  constexpr int kWidth = 64, kHeight = 48, kPad = 16, kStride = kWidth + 2 * kPad;
+  std::vector<std::uint8_t> buffer(std::size_t(kStride) * (kHeight + 2 * kPad), 0);
+  for (int y = 0; y < kHeight; ++y)
+    std::memset(&buffer[std::size_t(y + kPad) * kStride + kPad], 255, kWidth);
+  const ImageView frame{&buffer[std::size_t(kPad) * kStride + kPad], kWidth, kHeight, kStride};
+  long compared = 0;
+  for (const Point2f start : {Point2f{20.3f, 24.0f}, Point2f{2.2f, 3.7f}, Point2f{60.9f, 45.1f}})
+    for (int turn = 0; turn < 16; ++turn) {
+      const float angle = 0.3927f * float(turn) + 0.05f;
+      const Point2f direction{std::cos(angle), std::sin(angle)};
+      // Where the ray's nearest pixel leaves the frame: x or y at -0.5 or at size - 0.5.
+      float edge = 1.0e9f;
+      if (direction.x > 0) edge = std::min(edge, (kWidth - 0.5f - start.x) / direction.x);
+      if (direction.x < 0) edge = std::min(edge, (-0.5f - start.x) / direction.x);
+      if (direction.y > 0) edge = std::min(edge, (kHeight - 0.5f - start.y) / direction.y);
+      if (direction.y < 0) edge = std::min(edge, (-0.5f - start.y) / direction.y);
+      // The march's steps are 0.5 px apart from 0.01 px past the start: its last step in the
+      // frame is the last 0.01 px short of the edge, its last step within the opening the last
+      // at most a step past it. Cases within rounding of a step are skipped.
+      const double to_edge = double(edge) - 0.02, step = kMarchStepPx;
+      const auto near_a_step = [&](double d) {
+        return std::fabs(d / step - std::round(d / step)) < 0.004;
+      };
+      if (near_a_step(to_edge)) continue;
+      const long last_in_frame = long(std::ceil(to_edge / step)) - 1;
+      for (float opening = 2.0f; opening < 100.0f; opening += 0.0625f) {
+        if (near_a_step(double(opening) + step)) continue;
+        const long last_in_opening = long(std::floor((double(opening) + step) / step));
+        ContactPair contacts{};
+        INFO("from " << start.x << "," << start.y << " at " << angle << " rad, opening "
+                     << opening << ", edge at " << edge);
+        REQUIRE(march_to_opposite(frame, start, direction, opening, contacts) ==
+                (last_in_opening <= last_in_frame ? ContactSearch::TooWide
+                                                  : ContactSearch::NoOpposite));
+        ++compared;
+      }
+    }
+  CHECK(compared > 30000);
 }
