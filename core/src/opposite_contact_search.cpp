@@ -135,14 +135,19 @@ float first_exit(const ImageView& image, const InteriorBlocks* interior, Point2f
   }
   const int last = (beyond_reach < out_of_frame ? beyond_reach : out_of_frame) - 1;
   const InteriorCrossing crossing(origin, direction, step);
+  // Steps up to this one are in a block already found not wholly interior (depth 0), so they
+  // need not look its depth up again: most steps beside the outline are in such blocks.
+  int shallow_until = interior ? 0 : last;
   for (int k = 1; k <= last; ++k) {
     const float t = static_cast<float>(k) * step;
     const Point2f p = origin + t * direction;
     // p lies in [-0.5, size - 0.5), so truncation after +0.5 is the nearest pixel.
     const int x = static_cast<int>(p.x + 0.5f), y = static_cast<int>(p.y + 0.5f);
     if (image.row(y)[x] == 255) {
-      const int depth = interior ? interior->depth(x, y) : 0;
+      if (k <= shallow_until) continue;
+      const int depth = interior->depth(x, y);
       if (depth > 0) k = crossing.last_step_inside(x, y, depth, k);
+      else shallow_until = crossing.last_step_inside(x, y, 1, k);  // the block itself
       continue;
     }
     if (part_indicator(image, p.x, p.y) < 0.5f)  // outside, or at the outline
