@@ -26,6 +26,32 @@ bool is_boundary(const ImageView& image, int x, int y) {
   return grey != 0 && grey != 255;
 }
 
+// part_indicator(), inlined into the march and its bisection, their hottest call.
+inline float indicator(const ImageView& image, float x, float y) {
+  // floor() by conversion: the points read here are within a few pixels of the frame.
+  int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+  if (static_cast<float>(x0) > x) --x0;
+  if (static_cast<float>(y0) > y) --y0;
+  const float ax = x - static_cast<float>(x0), ay = y - static_cast<float>(y0);
+  float corner[4];  // (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1)
+  if (x0 >= 0 && y0 >= 0 && x0 + 1 < image.width && y0 + 1 < image.height) {
+    const std::uint8_t* top_row = image.row(y0) + x0;
+    const std::uint8_t* bottom_row = top_row + image.stride;
+    corner[0] = top_row[0] != 0;
+    corner[1] = top_row[1] != 0;
+    corner[2] = bottom_row[0] != 0;
+    corner[3] = bottom_row[1] != 0;
+  } else {
+    corner[0] = inside(image, x0, y0);
+    corner[1] = inside(image, x0 + 1, y0);
+    corner[2] = inside(image, x0, y0 + 1);
+    corner[3] = inside(image, x0 + 1, y0 + 1);
+  }
+  const float top = (1 - ax) * corner[0] + ax * corner[1];
+  const float bottom = (1 - ax) * corner[2] + ax * corner[3];
+  return (1 - ay) * top + ay * bottom;
+}
+
 // Where the bilinear indicator crosses 0.5 between a (inside) and b (outside) along a ray, to
 // 1/64 of the step: 0.008 px for the march, far below the outline's own quantisation.
 float crossing_between(const ImageView& image, Point2f origin, Point2f direction, float a,
@@ -33,7 +59,7 @@ float crossing_between(const ImageView& image, Point2f origin, Point2f direction
   for (int i = 0; i < kBisectionSteps; ++i) {
     const float middle = 0.5f * (a + b);
     const Point2f p = origin + middle * direction;
-    if (part_indicator(image, p.x, p.y) >= 0.5f) a = middle;
+    if (indicator(image, p.x, p.y) >= 0.5f) a = middle;
     else b = middle;
   }
   return 0.5f * (a + b);
@@ -150,7 +176,7 @@ float first_exit(const ImageView& image, const InteriorBlocks* interior, Point2f
       else shallow_until = crossing.last_step_inside(x, y, 1, k);  // the block itself
       continue;
     }
-    if (part_indicator(image, p.x, p.y) < 0.5f)  // outside, or at the outline
+    if (indicator(image, p.x, p.y) < 0.5f)  // outside, or at the outline
       return crossing_between(image, origin, direction, static_cast<float>(k - 1) * step, t);
   }
   return beyond_reach <= out_of_frame ? kNotWithinReach : kLeftTheFrame;
@@ -172,28 +198,7 @@ bool normal_near(const ImageView& image, Point2f point, Point2f towards, Point2f
 }  // namespace
 
 float part_indicator(const ImageView& image, float x, float y) {
-  // floor() by conversion: the points read here are within a few pixels of the frame.
-  int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
-  if (static_cast<float>(x0) > x) --x0;
-  if (static_cast<float>(y0) > y) --y0;
-  const float ax = x - static_cast<float>(x0), ay = y - static_cast<float>(y0);
-  float corner[4];  // (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1)
-  if (x0 >= 0 && y0 >= 0 && x0 + 1 < image.width && y0 + 1 < image.height) {
-    const std::uint8_t* top_row = image.row(y0) + x0;
-    const std::uint8_t* bottom_row = top_row + image.stride;
-    corner[0] = top_row[0] != 0;
-    corner[1] = top_row[1] != 0;
-    corner[2] = bottom_row[0] != 0;
-    corner[3] = bottom_row[1] != 0;
-  } else {
-    corner[0] = inside(image, x0, y0);
-    corner[1] = inside(image, x0 + 1, y0);
-    corner[2] = inside(image, x0, y0 + 1);
-    corner[3] = inside(image, x0 + 1, y0 + 1);
-  }
-  const float top = (1 - ax) * corner[0] + ax * corner[1];
-  const float bottom = (1 - ax) * corner[2] + ax * corner[3];
-  return (1 - ay) * top + ay * bottom;
+  return indicator(image, x, y);
 }
 
 float segment_inside_fraction(const ImageView& image, Point2f p1, Point2f p2) {
