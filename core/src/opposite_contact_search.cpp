@@ -102,16 +102,20 @@ class InteriorCrossing {
         inverse_step_(1.0f / step) {}
 
   // The last step whose point is still in the square of blocks within depth - 1 of the block
-  // of pixel (x, y), where step `current`'s point is: all of them wholly interior. The 0.01 px
-  // margin exceeds the rounding here and in the march's own points, so the step returned is
-  // never outside the square.
+  // of pixel (x, y), where step `current`'s point is: all of them wholly interior.
   int last_step_inside(int x, int y, int depth, int current) const {
+    const int reach = (depth - 1) * kSide;
+    return last_step_in_square(corner_of(x) - reach, corner_of(y) - reach, 2 * reach + kSide,
+                               current);
+  }
+
+  // The last step whose nearest pixel is still in the square of `side` pixels from (x0, y0),
+  // where step `current`'s is. The 0.01 px margin exceeds the rounding here and in the march's
+  // own points, so the step returned is never outside the square.
+  int last_step_in_square(int x0, int y0, int side, int current) const {
     constexpr float kFar = 3.0e38f;
-    const float reach = float(depth - 1) * kSide;
-    // Points whose nearest pixel is in the block starting at x0: [x0 - 0.5, x0 + side - 0.5).
-    const float low_x = float(unsigned(x) / kSide * kSide) - reach - 0.5f;
-    const float low_y = float(unsigned(y) / kSide * kSide) - reach - 0.5f;
-    const float across = 2.0f * reach + kSide;
+    // Points whose nearest pixel is in the square: [x0 - 0.5, x0 + side - 0.5).
+    const float low_x = float(x0) - 0.5f, low_y = float(y0) - 0.5f, across = float(side);
     const float leave_x = moves_x_ ? (low_x + forward_.x * across - origin_.x) * inverse_.x : kFar;
     const float leave_y = moves_y_ ? (low_y + forward_.y * across - origin_.y) * inverse_.y : kFar;
     const float leave = leave_x < leave_y ? leave_x : leave_y;
@@ -120,7 +124,8 @@ class InteriorCrossing {
   }
 
  private:
-  static constexpr unsigned kSide = InteriorBlocks::kSide;
+  static constexpr int kSide = InteriorBlocks::kSide;
+  static int corner_of(int pixel) { return pixel & ~(kSide - 1); }  // of its block; a power of 2
   Point2f origin_, inverse_, forward_;
   bool moves_x_, moves_y_;
   float inverse_step_;
