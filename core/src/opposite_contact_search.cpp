@@ -1,6 +1,8 @@
 #include "quadgrasp/opposite_contact_search.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "quadgrasp/deterministic_math.hpp"
 #include "quadgrasp/search_limits.hpp"
@@ -131,6 +133,22 @@ class InteriorCrossing {
   float inverse_step_;
 };
 
+// A quarter of an interior block: the square of pixels the march checks for itself where its
+// block is not wholly interior.
+constexpr int kQuarter = InteriorBlocks::kSide / 2;
+static_assert(kQuarter == 4, "a quarter's row is read as one 32-bit word");
+
+// Whether the quarter from (x0, y0) lies in the frame and all its pixels are 255.
+bool wholly_interior(const ImageView& image, int x0, int y0) {
+  if (x0 + kQuarter > image.width || y0 + kQuarter > image.height) return false;
+  for (int y = y0; y < y0 + kQuarter; ++y) {
+    std::uint32_t four;
+    std::memcpy(&four, image.row(y) + x0, sizeof four);
+    if (four != 0xFFFFFFFFu) return false;
+  }
+  return true;
+}
+
 // The first step k, at most `cap`, whose distance k * step passes `limit` (strictly when
 // `strictly`), by the very comparison a step-by-step loop would make.
 int first_step_past(float limit, float step, bool strictly, int cap) {
@@ -177,8 +195,15 @@ float first_exit(const ImageView& image, const InteriorBlocks* interior, Point2f
     if (image.row(y)[x] == 255) {
       if (k <= shallow_until) continue;
       const int depth = interior->depth(x, y);
-      if (depth > 0) k = crossing.last_step_inside(x, y, depth, k);
-      else shallow_until = crossing.last_step_inside(x, y, 1, k);  // the block itself
+      if (depth > 0) {
+        k = crossing.last_step_inside(x, y, depth, k);
+      } else {
+        // Beside the outline a block is rarely all 255, but its quarters away from it are.
+        const int qx = x & ~(kQuarter - 1), qy = y & ~(kQuarter - 1);
+        const int last_in_quarter = crossing.last_step_in_square(qx, qy, kQuarter, k);
+        if (wholly_interior(image, qx, qy)) k = last_in_quarter;
+        else shallow_until = last_in_quarter;
+      }
       continue;
     }
     if (indicator(image, p.x, p.y) < 0.5f)  // outside, or at the outline

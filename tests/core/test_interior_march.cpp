@@ -106,24 +106,24 @@ TEST_CASE("the march with interior blocks finds bit for bit the contacts of the 
   CHECK(compared > 10000);
 }
 
-TEST_CASE("a march through a part that fills the frame leaves the frame, never reads past it") {
-  // The frame is a window of a larger buffer whose pixels around it are background: a march
-  // that read past the frame's edge would find the part ending there, not the frame.
-  constexpr int kWidth = 64, kHeight = 48, kPad = 16, kStride = kWidth + 2 * kPad;
-  std::vector<std::uint8_t> buffer(std::size_t(kStride) * (kHeight + 2 * kPad), 0);
-  for (int y = 0; y < kHeight; ++y)
-    std::memset(&buffer[std::size_t(y + kPad) * kStride + kPad], 255, kWidth);
-  const ImageView frame{&buffer[std::size_t(kPad) * kStride + kPad], kWidth, kHeight, kStride};
+namespace {
+
+// Marches from three points in sixteen directions through `frame`, all part, at openings
+// around the frame's edge: each must end as the step rule says, TooWide while the last step
+// within the opening is still in the frame, NoOpposite after.
+long check_marches_leave_the_frame(const ImageView& frame, const InteriorBlocks* interior) {
+  const float w = float(frame.width), h = float(frame.height);
   long compared = 0;
-  for (const Point2f start : {Point2f{20.3f, 24.0f}, Point2f{2.2f, 3.7f}, Point2f{60.9f, 45.1f}})
+  for (const Point2f start : {Point2f{20.3f, 24.0f}, Point2f{2.2f, 3.7f},
+                              Point2f{w - 3.1f, h - 2.9f}})
     for (int turn = 0; turn < 16; ++turn) {
       const float angle = 0.3927f * float(turn) + 0.05f;
       const Point2f direction{std::cos(angle), std::sin(angle)};
       // Where the ray's nearest pixel leaves the frame: x or y at -0.5 or at size - 0.5.
       float edge = 1.0e9f;
-      if (direction.x > 0) edge = std::min(edge, (kWidth - 0.5f - start.x) / direction.x);
+      if (direction.x > 0) edge = std::min(edge, (w - 0.5f - start.x) / direction.x);
       if (direction.x < 0) edge = std::min(edge, (-0.5f - start.x) / direction.x);
-      if (direction.y > 0) edge = std::min(edge, (kHeight - 0.5f - start.y) / direction.y);
+      if (direction.y > 0) edge = std::min(edge, (h - 0.5f - start.y) / direction.y);
       if (direction.y < 0) edge = std::min(edge, (-0.5f - start.y) / direction.y);
       // The march's steps are 0.5 px apart from 0.01 px past the start: its last step in the
       // frame is the last 0.01 px short of the edge, its last step within the opening the last
@@ -140,11 +140,43 @@ TEST_CASE("a march through a part that fills the frame leaves the frame, never r
         ContactPair contacts{};
         INFO("from " << start.x << "," << start.y << " at " << angle << " rad, opening "
                      << opening << ", edge at " << edge);
-        REQUIRE(march_to_opposite(frame, start, direction, opening, contacts) ==
+        REQUIRE(march_to_opposite(frame, start, direction, opening, contacts, interior) ==
                 (last_in_opening <= last_in_frame ? ContactSearch::TooWide
                                                   : ContactSearch::NoOpposite));
         ++compared;
       }
     }
-  CHECK(compared > 30000);
+  return compared;
+}
+
+}  // namespace
+
+TEST_CASE("a march through a part that fills the frame leaves the frame, never reads past it") {
+  SECTION("in a larger buffer") {
+    // The frame is a window of a buffer whose pixels around it are background: a march that
+    // read past the frame's edge would find the part ending there, not the frame.
+    constexpr int kWidth = 64, kHeight = 48, kPad = 16, kStride = kWidth + 2 * kPad;
+    std::vector<std::uint8_t> buffer(std::size_t(kStride) * (kHeight + 2 * kPad), 0);
+    for (int y = 0; y < kHeight; ++y)
+      std::memset(&buffer[std::size_t(y + kPad) * kStride + kPad], 255, kWidth);
+    const ImageView frame{&buffer[std::size_t(kPad) * kStride + kPad], kWidth, kHeight, kStride};
+    CHECK(check_marches_leave_the_frame(frame, nullptr) > 30000);
+  }
+  SECTION("with interior blocks, in a frame of odd size that ends its memory") {
+    // Blocks and their quarters overhang the frame's right and bottom edges; the sanitizers
+    // stage sees any read past the last pixel. Scattered pixels of the part's outline code
+    // (neither 0 nor 255: still part) leave most blocks not wholly interior, so the march
+    // checks their quarters, at the edges too.
+    constexpr int kWidth = 63, kHeight = 45;
+    std::vector<std::uint8_t> pixels(std::size_t(kWidth) * kHeight, 255);
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x)
+        if ((7 * x + 3 * y) % 23 == 0 || (x == kWidth - 1 && y % 5 == 0)) pixels[y * kWidth + x] = 128;
+    const ImageView frame{pixels.data(), kWidth, kHeight, kWidth};
+    PartSummary whole;
+    whole.min_x = 0, whole.min_y = 0, whole.max_x = kWidth - 1, whole.max_y = kHeight - 1;
+    InteriorBlocks& blocks = shared_workspace().interior_blocks;
+    mark_interior_blocks(frame, whole, blocks);
+    CHECK(check_marches_leave_the_frame(frame, &blocks) > 30000);
+  }
 }
