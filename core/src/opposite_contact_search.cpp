@@ -14,12 +14,23 @@ constexpr float kSegmentSampleStep = 0.5f;  // px, as the independent checker sa
 constexpr float kNotWithinReach = -1.0f;
 constexpr float kLeftTheFrame = -2.0f;
 
+// nearest_pixel() by conversion: without SSE4.1 std::floor is a long sequence, and the normals'
+// probes and the segment's samples call it four times a contact. Truncation then a step down
+// is floor exactly while the value is within int's range, as every point near the frame is.
+int nearest(float v) {
+  const float shifted = v + 0.5f;
+  if (!(std::fabs(shifted) < 8388608.0f)) return nearest_pixel(v);  // 2^23: keep the library's
+  int pixel = static_cast<int>(shifted);
+  if (static_cast<float>(pixel) > shifted) --pixel;
+  return pixel;
+}
+
 bool inside(const ImageView& image, int x, int y) {
   return image.contains(x, y) && image.at(x, y) != 0;
 }
 
 bool inside_near(const ImageView& image, Point2f p) {
-  return inside(image, nearest_pixel(p.x), nearest_pixel(p.y));
+  return inside(image, nearest(p.x), nearest(p.y));
 }
 
 bool is_boundary(const ImageView& image, int x, int y) {
@@ -216,7 +227,7 @@ float first_exit(const ImageView& image, const InteriorBlocks* interior, Point2f
 // (pointing from inside the part to the point): the pixel just inside it, or a neighbour.
 bool normal_near(const ImageView& image, Point2f point, Point2f towards, Point2f& normal) {
   const Point2f inner = point - 0.5f * towards;
-  const int cx = nearest_pixel(inner.x), cy = nearest_pixel(inner.y);
+  const int cx = nearest(inner.x), cy = nearest(inner.y);
   if (is_boundary(image, cx, cy)) return inward_normal_at(image, cx, cy, normal);
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx)
@@ -245,7 +256,7 @@ float segment_inside_fraction(const ImageView& image, Point2f p1, Point2f p2) {
     const Point2f p{p1.x + t * axis.x, p1.y + t * axis.y};
     // Within an interior pixel's square at most the diagonal neighbour of the four bilinear
     // corners can be outside, with weight <= 1/4: inside without the bilinear read.
-    const int px = nearest_pixel(p.x), py = nearest_pixel(p.y);
+    const int px = nearest(p.x), py = nearest(p.y);
     if (image.contains(px, py) && image.at(px, py) == 255) ++count;
     else count += part_indicator(image, p.x, p.y) >= 0.5f;
   }
