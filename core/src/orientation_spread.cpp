@@ -47,6 +47,11 @@ float axial_deviation(const BoundaryPixel* pixels, std::uint32_t count) {
 
 namespace {
 
+// Where a 64-bit word is a register, a row's last few window pixels cost less as one masked
+// word than as a byte loop; on 32-bit targets (the Cortex-M7) the word's variable shift and
+// lane search cost more than the few bytes (measured: 4% more instructions on its comb frame).
+constexpr bool kNativeEightBytes = sizeof(void*) >= 8;
+
 // The boundary pixels among eight: bytes neither 0 (outside) nor 255 (interior).
 std::uint64_t boundary_bytes(std::uint64_t word) {
   return nonzero_bytes(word) & nonzero_bytes(~word);
@@ -78,7 +83,7 @@ float local_orientation_spread(const ImageView& boundary_image, int cx, int cy, 
     int x = x0;
     for (; x + 8 <= x1 + 1; x += 8) add_lanes(row + x, kLaneHighBits);
     const int rest = x1 + 1 - x;  // 0..7 pixels
-    if (rest > 0 && x1 >= 7) {
+    if (kNativeEightBytes && rest > 0 && x1 >= 7) {
       // The eight pixels ending at x1, less those before x already summed: one test, not a byte
       // loop (a window of 2 * 6 + 1 pixels, the default gripper's, is 8 + 5).
       add_lanes(row + x1 - 7, kLaneHighBits << (8 * (8 - rest)));
