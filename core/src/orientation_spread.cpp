@@ -69,24 +69,26 @@ float local_orientation_spread(const ImageView& boundary_image, int cx, int cy, 
     sum_sin += kDoubled.sin2[grey];
     ++count;
   };
-  // Lanes in address order, as lowest_lane() visits them.
-  const auto add_lanes = [&](const std::uint8_t* eight_pixels, std::uint64_t lanes) {
-    std::uint64_t eight;
-    std::memcpy(&eight, eight_pixels, sizeof eight);
-    for (std::uint64_t found = boundary_bytes(eight) & lanes; found; found &= found - 1)
-      add(eight_pixels[lowest_lane(found)]);
-  };
   const int y0 = std::max(cy - radius, 0), y1 = std::min(cy + radius, boundary_image.height - 1);
   const int x0 = std::max(cx - radius, 0), x1 = std::min(cx + radius, boundary_image.width - 1);
   for (int y = y0; y <= y1; ++y) {
     const std::uint8_t* row = boundary_image.row(y);
     int x = x0;
-    for (; x + 8 <= x1 + 1; x += 8) add_lanes(row + x, kLaneHighBits);
-    const int rest = x1 + 1 - x;  // 0..7 pixels
-    if (kNativeEightBytes && rest > 0 && x1 >= 7) {
+    for (; x + 8 <= x1 + 1; x += 8) {
+      std::uint64_t eight;
+      std::memcpy(&eight, row + x, sizeof eight);
+      for (std::uint64_t found = boundary_bytes(eight); found; found &= found - 1)
+        add(row[x + lowest_lane(found)]);
+    }
+    if (kNativeEightBytes && x <= x1 && x1 >= 7) {
       // The eight pixels ending at x1, less those before x already summed: one test, not a byte
       // loop (a window of 2 * 6 + 1 pixels, the default gripper's, is 8 + 5).
-      add_lanes(row + x1 - 7, kLaneHighBits << (8 * (8 - rest)));
+      const std::uint8_t* last_eight = row + x1 - 7;
+      std::uint64_t eight;
+      std::memcpy(&eight, last_eight, sizeof eight);
+      const std::uint64_t unsummed = kLaneHighBits << (8 * (x - (x1 - 7)));
+      for (std::uint64_t found = boundary_bytes(eight) & unsummed; found; found &= found - 1)
+        add(last_eight[lowest_lane(found)]);
       continue;
     }
     for (; x <= x1; ++x)
