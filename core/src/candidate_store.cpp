@@ -3,16 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "floor_to_int.hpp"
+
 namespace quadgrasp {
 namespace {
 
-// floor(cost * 100), as a float. Sorting a level's candidates compares thousands of pairs, and
-// without SSE4.1 std::floor is a long sequence: for the usual costs, 0 to 2^23 steps, truncation
-// is the same floor, exactly (-0 becomes +0, which compares equal).
+// floor(cost * 100), as a float. Sorting a level's candidates compares thousands of pairs, two
+// floors each: by floor_to_int() for the usual costs (-0 becomes +0, which compares equal).
 float cost_step(float cost) {
   const float scaled = cost * 100.0f;
-  if (scaled >= 0.0f && scaled < 8388608.0f) return static_cast<float>(static_cast<int>(scaled));
-  return std::floor(scaled);
+  if (kFloorIsOneInstruction || !truncation_is_exact(scaled)) return std::floor(scaled);
+  return static_cast<float>(floor_to_int(scaled));
 }
 
 }  // namespace

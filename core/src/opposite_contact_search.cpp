@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "floor_to_int.hpp"
 #include "quadgrasp/deterministic_math.hpp"
 #include "quadgrasp/search_limits.hpp"
 
@@ -14,15 +15,12 @@ constexpr float kSegmentSampleStep = 0.5f;  // px, as the independent checker sa
 constexpr float kNotWithinReach = -1.0f;
 constexpr float kLeftTheFrame = -2.0f;
 
-// nearest_pixel() by conversion: without SSE4.1 std::floor is a long sequence, and the normals'
-// probes and the segment's samples call it four times a contact. Truncation then a step down
-// is floor exactly while the value is within int's range, as every point near the frame is.
+// nearest_pixel(), but without std::floor's long sequence where floor_to_int() avoids it: the
+// normals' probes and the segment's samples round four times a contact.
 int nearest(float v) {
   const float shifted = v + 0.5f;
-  if (!(std::fabs(shifted) < 8388608.0f)) return nearest_pixel(v);  // 2^23: keep the library's
-  int pixel = static_cast<int>(shifted);
-  if (static_cast<float>(pixel) > shifted) --pixel;
-  return pixel;
+  if (kFloorIsOneInstruction || !truncation_is_exact(shifted)) return nearest_pixel(v);
+  return floor_to_int(shifted);
 }
 
 bool inside(const ImageView& image, int x, int y) {
@@ -41,10 +39,8 @@ bool is_boundary(const ImageView& image, int x, int y) {
 
 // part_indicator(), inlined into the march and its bisection, their hottest call.
 inline float indicator(const ImageView& image, float x, float y) {
-  // floor() by conversion: the points read here are within a few pixels of the frame.
-  int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
-  if (static_cast<float>(x0) > x) --x0;
-  if (static_cast<float>(y0) > y) --y0;
+  // The points read here are within a few pixels of the frame.
+  const int x0 = floor_to_int(x), y0 = floor_to_int(y);
   const float ax = x - static_cast<float>(x0), ay = y - static_cast<float>(y0);
   float corner[4];  // (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1)
   if (x0 >= 0 && y0 >= 0 && x0 + 1 < image.width && y0 + 1 < image.height) {

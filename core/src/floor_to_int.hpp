@@ -1,0 +1,30 @@
+#pragma once
+// floor() of a float near the frame, as an int, by whichever is shorter on the target: where
+// floor is one instruction (SSE4.1's roundss, ARMv8's frintm and vrintm, the Cortex-M7's FPv5
+// vrintm) the library's; elsewhere (baseline x86-64, where it is a long inline sequence, and
+// ARMv7-A, where it is a call) truncation and a step down. Both are the same floor for every
+// value within int's range; the callers' values are pixel positions.
+#include <cmath>
+
+namespace quadgrasp {
+
+#if defined(__SSE4_1__) || defined(__aarch64__) || defined(__ARM_FEATURE_DIRECTED_ROUNDING) || \
+    (defined(__ARM_ARCH_7EM__) && defined(__ARM_FP) && (__ARM_FP & 8))
+constexpr bool kFloorIsOneInstruction = true;  // (a double-precision FPU on ARMv7E-M is FPv5)
+#else
+constexpr bool kFloorIsOneInstruction = false;
+#endif
+
+// Values whose floor truncation finds exactly: |v| < 2^23, where every float with a fraction
+// converts to int and back without rounding.
+inline bool truncation_is_exact(float v) { return std::fabs(v) < 8388608.0f; }
+
+// `v` must be within int's range.
+inline int floor_to_int(float v) {
+  if (kFloorIsOneInstruction) return static_cast<int>(std::floor(v));
+  int truncated = static_cast<int>(v);
+  if (static_cast<float>(truncated) > v) --truncated;
+  return truncated;
+}
+
+}  // namespace quadgrasp
