@@ -38,12 +38,13 @@ bool is_boundary(const ImageView& image, int x, int y) {
 }
 
 // part_indicator(), inlined into the march and its bisection, their hottest call.
-inline float indicator(const ImageView& image, float x, float y) {
+// `cell_in_frame`: the caller knows all four corners are pixels of the frame.
+inline float indicator(const ImageView& image, float x, float y, bool cell_in_frame = false) {
   // The points read here are within a few pixels of the frame.
   const int x0 = floor_to_int(x), y0 = floor_to_int(y);
   const float ax = x - static_cast<float>(x0), ay = y - static_cast<float>(y0);
   float corner[4];  // (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1)
-  if (x0 >= 0 && y0 >= 0 && x0 + 1 < image.width && y0 + 1 < image.height) {
+  if (cell_in_frame || (x0 >= 0 && y0 >= 0 && x0 + 1 < image.width && y0 + 1 < image.height)) {
     const std::uint8_t* top_row = image.row(y0) + x0;
     const std::uint8_t* bottom_row = top_row + image.stride;
     corner[0] = top_row[0] != 0;
@@ -65,10 +66,18 @@ inline float indicator(const ImageView& image, float x, float y) {
 // 1/64 of the step: 0.008 px for the march, far below the outline's own quantisation.
 float crossing_between(const ImageView& image, Point2f origin, Point2f direction, float a,
                        float b) {
+  // Every point between two whose cells are in the frame has its cell there too; the margin
+  // exceeds the rounding of the points computed between.
+  const auto cell_in_frame = [&](float t) {
+    const Point2f p = origin + t * direction;
+    return p.x >= 0.01f && p.y >= 0.01f && p.x < float(image.width) - 1.01f &&
+           p.y < float(image.height) - 1.01f;
+  };
+  const bool in_frame = cell_in_frame(a) && cell_in_frame(b);
   for (int i = 0; i < kBisectionSteps; ++i) {
     const float middle = 0.5f * (a + b);
     const Point2f p = origin + middle * direction;
-    if (indicator(image, p.x, p.y) >= 0.5f) a = middle;
+    if (indicator(image, p.x, p.y, in_frame) >= 0.5f) a = middle;
     else b = middle;
   }
   return 0.5f * (a + b);
