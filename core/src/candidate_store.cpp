@@ -9,11 +9,11 @@ namespace quadgrasp {
 namespace {
 
 // floor(cost * 100), as a float. Sorting a level's candidates compares thousands of pairs, two
-// floors each: by floor_to_int() for the usual costs (-0 becomes +0, which compares equal).
+// floors each: by floor_of_small() for the usual costs (-0 becomes +0, which compares equal).
 float cost_step(float cost) {
   const float scaled = cost * 100.0f;
   if (kFloorIsOneInstruction || !truncation_is_exact(scaled)) return std::floor(scaled);
-  return static_cast<float>(floor_to_int(scaled));
+  return static_cast<float>(floor_of_small(scaled));
 }
 
 }  // namespace

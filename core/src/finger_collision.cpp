@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "byte_lanes.hpp"
+#include "floor_to_int.hpp"
 #include "quadgrasp/search_limits.hpp"
 #include "quadgrasp/segmentation.hpp"
 
@@ -68,13 +69,14 @@ int finger_hits(const ImageView& mask, Point2f contact, Point2f outward, Point2f
   const float reach = 0.5f * (far - near) * std::fabs(outward.y) +
                       across.half_extent * std::fabs(sideways.y);
   int hits = 0;
-  for (int y = static_cast<int>(std::ceil(centre.y - reach));
-       y <= static_cast<int>(std::floor(centre.y + reach)); ++y) {
+  for (int y = ceil_to_int(centre.y - reach); y <= floor_to_int(centre.y + reach); ++y) {
     float x_low = -3.0e38f, x_high = 3.0e38f;
     narrow_to_slab(along, float(y), x_low, x_high);
     narrow_to_slab(across, float(y), x_low, x_high);
     if (x_low > x_high) continue;
-    const int x0 = static_cast<int>(std::ceil(x_low)), x1 = static_cast<int>(std::floor(x_high));
+    // Rounded without std::ceil and std::floor's long sequences on baseline x86-64: a row's
+    // ends are near the contact, well within int's range.
+    const int x0 = ceil_to_int(x_low), x1 = floor_to_int(x_high);
     if (x0 > x1) continue;
     hits += hits_in_row(mask, y, x0, x1);
     if (hits > stop_after) return hits;

@@ -1,9 +1,8 @@
 #pragma once
-// floor() of a float near the frame, as an int, by whichever is shorter on the target: where
-// floor is one instruction (SSE4.1's roundss, ARMv8's frintm and vrintm, the Cortex-M7's FPv5
-// vrintm) the library's; elsewhere (baseline x86-64, where it is a long inline sequence, and
-// ARMv7-A, where it is a call) truncation and a step down. Both are the same floor for every
-// value within int's range; the callers' values are pixel positions.
+// floor() and ceil() of a float as an int, by whichever is shorter on the target: where floor is
+// one instruction (SSE4.1's roundss, ARMv8's frintm and vrintm, the Cortex-M7's FPv5 vrintm) the
+// library's; elsewhere (baseline x86-64, where it is a long inline sequence, and ARMv7-A, where
+// it is a call) truncation and a step down. Both give the same int for every value in range.
 #include <cmath>
 
 namespace quadgrasp {
@@ -19,12 +18,22 @@ constexpr bool kFloorIsOneInstruction = false;
 // converts to int and back without rounding.
 inline bool truncation_is_exact(float v) { return std::fabs(v) < 8388608.0f; }
 
-// `v` must be within int's range.
-inline int floor_to_int(float v) {
+// floor(v) for |v| < 2^23, which the caller knows (pixel positions near the frame).
+inline int floor_of_small(float v) {
   if (kFloorIsOneInstruction) return static_cast<int>(std::floor(v));
   int truncated = static_cast<int>(v);
   if (static_cast<float>(truncated) > v) --truncated;
   return truncated;
+}
+
+// floor(v) and ceil(v) for any v within int's range.
+inline int floor_to_int(float v) {
+  if (kFloorIsOneInstruction || !truncation_is_exact(v)) return static_cast<int>(std::floor(v));
+  return floor_of_small(v);
+}
+inline int ceil_to_int(float v) {
+  if (kFloorIsOneInstruction) return static_cast<int>(std::ceil(v));
+  return -floor_to_int(-v);  // negation is exact
 }
 
 }  // namespace quadgrasp

@@ -17,11 +17,7 @@ constexpr float kLeftTheFrame = -2.0f;
 
 // nearest_pixel(), but without std::floor's long sequence where floor_to_int() avoids it: the
 // normals' probes and the segment's samples round four times a contact.
-int nearest(float v) {
-  const float shifted = v + 0.5f;
-  if (kFloorIsOneInstruction || !truncation_is_exact(shifted)) return nearest_pixel(v);
-  return floor_to_int(shifted);
-}
+int nearest(float v) { return floor_to_int(v + 0.5f); }
 
 bool inside(const ImageView& image, int x, int y) {
   return image.contains(x, y) && image.at(x, y) != 0;
@@ -41,7 +37,7 @@ bool is_boundary(const ImageView& image, int x, int y) {
 // `cell_in_frame`: the caller knows all four corners are pixels of the frame.
 inline float indicator(const ImageView& image, float x, float y, bool cell_in_frame = false) {
   // The points read here are within a few pixels of the frame.
-  const int x0 = floor_to_int(x), y0 = floor_to_int(y);
+  const int x0 = floor_of_small(x), y0 = floor_of_small(y);
   const float ax = x - static_cast<float>(x0), ay = y - static_cast<float>(y0);
   float corner[4];  // (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1)
   if (cell_in_frame || (x0 >= 0 && y0 >= 0 && x0 + 1 < image.width && y0 + 1 < image.height)) {
