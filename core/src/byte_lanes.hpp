@@ -9,6 +9,18 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "lane k of a loaded wor
 
 constexpr std::uint64_t kLaneHighBits = 0x8080808080808080ull;
 
+// Where a 64-bit word is a register, a row's last few pixels cost less as one more word, its
+// lanes already tested masked off, than as a byte loop; on 32-bit targets (the Cortex-M7) the
+// word's variable shift costs more than the few bytes (measured: 4% more instructions on its
+// comb frame for the orientation spread).
+constexpr bool kEightByteWordsAreNative = sizeof(void*) >= 8;
+
+// The lanes of the eight bytes ending at `last` that are at or after `first` (last - 7 <= first
+// <= last).
+inline std::uint64_t lanes_from(int first, int last) {
+  return kLaneHighBits << (8 * (first - (last - 7)));
+}
+
 inline std::uint64_t nonzero_bytes(std::uint64_t word) {
   constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7Full;
   return (((word & kLow7) + kLow7) | word) & kLaneHighBits;

@@ -51,6 +51,13 @@ int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
     std::memcpy(&eight, row + x, sizeof eight);
     hits += lanes_set(nonzero_bytes(eight));
   }
+  if (kEightByteWordsAreNative && x <= x1 && x1 >= 7) {
+    // The eight pixels ending at x1, less those before x already counted (a pad's rows are
+    // mostly shorter than eight pixels).
+    std::uint64_t eight;
+    std::memcpy(&eight, row + x1 - 7, sizeof eight);
+    return hits + lanes_set(nonzero_bytes(eight) & lanes_from(x, x1));
+  }
   for (; x <= x1; ++x) hits += row[x] != kMaskBackground;
   return hits;
 }

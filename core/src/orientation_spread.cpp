@@ -47,11 +47,6 @@ float axial_deviation(const BoundaryPixel* pixels, std::uint32_t count) {
 
 namespace {
 
-// Where a 64-bit word is a register, a row's last few window pixels cost less as one masked
-// word than as a byte loop; on 32-bit targets (the Cortex-M7) the word's variable shift and
-// lane search cost more than the few bytes (measured: 4% more instructions on its comb frame).
-constexpr bool kNativeEightBytes = sizeof(void*) >= 8;
-
 // The boundary pixels among eight: bytes neither 0 (outside) nor 255 (interior).
 std::uint64_t boundary_bytes(std::uint64_t word) {
   return nonzero_bytes(word) & nonzero_bytes(~word);
@@ -80,13 +75,13 @@ float local_orientation_spread(const ImageView& boundary_image, int cx, int cy, 
       for (std::uint64_t found = boundary_bytes(eight); found; found &= found - 1)
         add(row[x + lowest_lane(found)]);
     }
-    if (kNativeEightBytes && x <= x1 && x1 >= 7) {
+    if (kEightByteWordsAreNative && x <= x1 && x1 >= 7) {
       // The eight pixels ending at x1, less those before x already summed: one test, not a byte
       // loop (a window of 2 * 6 + 1 pixels, the default gripper's, is 8 + 5).
       const std::uint8_t* last_eight = row + x1 - 7;
       std::uint64_t eight;
       std::memcpy(&eight, last_eight, sizeof eight);
-      const std::uint64_t unsummed = kLaneHighBits << (8 * (x - (x1 - 7)));
+      const std::uint64_t unsummed = lanes_from(x, x1);
       for (std::uint64_t found = boundary_bytes(eight) & unsummed; found; found &= found - 1)
         add(last_eight[lowest_lane(found)]);
       continue;

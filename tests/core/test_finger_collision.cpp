@@ -6,6 +6,7 @@
 
 #include "drawn_parts.hpp"
 #include "quadgrasp/finger_collision.hpp"
+#include "quadgrasp/search_limits.hpp"
 
 using namespace quadgrasp;
 using namespace quadgrasp::test;
@@ -101,4 +102,39 @@ TEST_CASE("the shortcut never rejects a candidate that sliding frees, on thousan
   // Both sides of the rule were exercised, so the check above can fail.
   CHECK(blocked > 1000);
   CHECK(freed_by_slide > 100);
+}
+
+TEST_CASE("a pad counts every mask pixel in its rectangle, in every byte position and length") {
+  // Pads along +x and -x, their edges between pixel centres, on a mask whose non-background
+  // pixels follow no byte pattern: the count must be the pixels whose centres the rectangle
+  // holds, off-frame ones included, whatever the row's length and alignment in eight bytes.
+  Canvas mask(40, 30);
+  for (int y = 0; y < mask.height; ++y)
+    for (int x = 0; x < mask.width; ++x) mask.at(x, y) = ((x * 5 + y * 3) % 7 < 3) ? 2 : 0;
+  const ImageView view = mask.view();
+  const PlannerConfig config;
+  const float near = config.contact_band_px - kFingerMarginPx;
+  const float far = config.gripper.finger_depth_px + config.gripper.clearance_px + kFingerMarginPx;
+  const float half_width = 0.5f * config.gripper.finger_width_px + kFingerMarginPx;
+  long compared = 0;
+  for (float x = -6.13f; x < 46.0f; x += 0.37f)
+    for (const float y : {3.21f, 14.61f, 27.4f})
+      for (const float sense : {1.0f, -1.0f}) {
+        const float from = sense > 0 ? x + near : x - far, to = sense > 0 ? x + far : x - near;
+        const auto near_a_centre = [](float v) { return std::fabs(v - std::round(v)) < 1e-3f; };
+        if (near_a_centre(from) || near_a_centre(to)) continue;  // rounding decides there
+        // Rows wholly beside the frame are counted from the frame's edge (more than the row);
+        // pads that overlap the frame's columns are what is checked here.
+        if (std::ceil(from) > float(view.width - 1) || std::floor(to) < 0.0f) continue;
+        int expected = 0;
+        for (int py = int(std::ceil(y - half_width)); py <= int(std::floor(y + half_width)); ++py)
+          for (int px = int(std::ceil(from)); px <= int(std::floor(to)); ++px)
+            expected += px < 0 || py < 0 || px >= view.width || py >= view.height ||
+                        mask.at(px, py) != 0;
+        INFO("contact " << x << "," << y << " outward " << sense);
+        REQUIRE(finger_hits(view, {x, y}, {sense, 0.0f}, {0.0f, 0.0f}, config, 1 << 30) ==
+                expected);
+        ++compared;
+      }
+  CHECK(compared > 600);
 }

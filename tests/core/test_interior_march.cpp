@@ -171,7 +171,8 @@ TEST_CASE("a march through a part that fills the frame leaves the frame, never r
     std::vector<std::uint8_t> pixels(std::size_t(kWidth) * kHeight, 255);
     for (int y = 0; y < kHeight; ++y)
       for (int x = 0; x < kWidth; ++x)
-        if ((7 * x + 3 * y) % 23 == 0 || (x == kWidth - 1 && y % 5 == 0)) pixels[y * kWidth + x] = 128;
+        if ((7 * x + 3 * y) % 23 == 0 || (x == kWidth - 1 && y % 5 == 0))
+          pixels[std::size_t(y) * kWidth + x] = 128;
     const ImageView frame{pixels.data(), kWidth, kHeight, kWidth};
     PartSummary whole;
     whole.min_x = 0, whole.min_y = 0, whole.max_x = kWidth - 1, whole.max_y = kHeight - 1;
