@@ -3,10 +3,23 @@
 #include <algorithm>
 #include <cmath>
 
+#include "floor_to_int.hpp"
+
 namespace quadgrasp {
+namespace {
+
+// floor(cost * 100), as a float. Sorting a level's candidates compares thousands of pairs, two
+// floors each: by floor_of_small() for the usual costs (-0 becomes +0, which compares equal).
+float cost_step(float cost) {
+  const float scaled = cost * 100.0f;
+  if (kFloorIsOneInstruction || !truncation_is_exact(scaled)) return std::floor(scaled);
+  return static_cast<float>(floor_of_small(scaled));
+}
+
+}  // namespace
 
 bool cheaper(const Candidate& a, const Candidate& b) {
-  const float step_a = std::floor(a.cost * 100.0f), step_b = std::floor(b.cost * 100.0f);
+  const float step_a = cost_step(a.cost), step_b = cost_step(b.cost);
   if (step_a != step_b) return step_a < step_b;
   if (a.contacts.width != b.contacts.width) return a.contacts.width < b.contacts.width;
   if (a.cost != b.cost) return a.cost < b.cost;

@@ -1,7 +1,10 @@
 #include "quadgrasp/opposite_contact_search.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
+#include "floor_to_int.hpp"
 #include "quadgrasp/deterministic_math.hpp"
 #include "quadgrasp/search_limits.hpp"
 
@@ -12,12 +15,16 @@ constexpr float kSegmentSampleStep = 0.5f;  // px, as the independent checker sa
 constexpr float kNotWithinReach = -1.0f;
 constexpr float kLeftTheFrame = -2.0f;
 
+// nearest_pixel(), but without std::floor's long sequence where floor_to_int() avoids it: the
+// normals' probes and the segment's samples round four times a contact.
+int nearest(float v) { return floor_to_int(v + 0.5f); }
+
 bool inside(const ImageView& image, int x, int y) {
   return image.contains(x, y) && image.at(x, y) != 0;
 }
 
 bool inside_near(const ImageView& image, Point2f p) {
-  return inside(image, nearest_pixel(p.x), nearest_pixel(p.y));
+  return inside(image, nearest(p.x), nearest(p.y));
 }
 
 bool is_boundary(const ImageView& image, int x, int y) {
@@ -26,14 +33,47 @@ bool is_boundary(const ImageView& image, int x, int y) {
   return grey != 0 && grey != 255;
 }
 
+// part_indicator(), inlined into the march and its bisection, their hottest call.
+// `cell_in_frame`: the caller knows all four corners are pixels of the frame.
+inline float indicator(const ImageView& image, float x, float y, bool cell_in_frame = false) {
+  // The points read here are within a few pixels of the frame.
+  const int x0 = floor_of_small(x), y0 = floor_of_small(y);
+  const float ax = x - static_cast<float>(x0), ay = y - static_cast<float>(y0);
+  float corner[4];  // (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1)
+  if (cell_in_frame || (x0 >= 0 && y0 >= 0 && x0 + 1 < image.width && y0 + 1 < image.height)) {
+    const std::uint8_t* top_row = image.row(y0) + x0;
+    const std::uint8_t* bottom_row = top_row + image.stride;
+    corner[0] = top_row[0] != 0;
+    corner[1] = top_row[1] != 0;
+    corner[2] = bottom_row[0] != 0;
+    corner[3] = bottom_row[1] != 0;
+  } else {
+    corner[0] = inside(image, x0, y0);
+    corner[1] = inside(image, x0 + 1, y0);
+    corner[2] = inside(image, x0, y0 + 1);
+    corner[3] = inside(image, x0 + 1, y0 + 1);
+  }
+  const float top = (1 - ax) * corner[0] + ax * corner[1];
+  const float bottom = (1 - ax) * corner[2] + ax * corner[3];
+  return (1 - ay) * top + ay * bottom;
+}
+
 // Where the bilinear indicator crosses 0.5 between a (inside) and b (outside) along a ray, to
 // 1/64 of the step: 0.008 px for the march, far below the outline's own quantisation.
 float crossing_between(const ImageView& image, Point2f origin, Point2f direction, float a,
                        float b) {
+  // Every point between two whose cells are in the frame has its cell there too; the margin
+  // exceeds the rounding of the points computed between.
+  const auto cell_in_frame = [&](float t) {
+    const Point2f p = origin + t * direction;
+    return p.x >= 0.01f && p.y >= 0.01f && p.x < float(image.width) - 1.01f &&
+           p.y < float(image.height) - 1.01f;
+  };
+  const bool in_frame = cell_in_frame(a) && cell_in_frame(b);
   for (int i = 0; i < kBisectionSteps; ++i) {
     const float middle = 0.5f * (a + b);
     const Point2f p = origin + middle * direction;
-    if (part_indicator(image, p.x, p.y) >= 0.5f) a = middle;
+    if (indicator(image, p.x, p.y, in_frame) >= 0.5f) a = middle;
     else b = middle;
   }
   return 0.5f * (a + b);
@@ -51,6 +91,18 @@ float reach_in_frame(const ImageView& image, Point2f origin, Point2f direction) 
   return reach;
 }
 
+// True when every point of the ray (a unit direction) up to `distance` along it has its nearest
+// pixel in the frame, by a full pixel more than the rounding of the steps' points: then no step
+// that far reaches the frame's edge.
+bool frame_out_of_reach(const ImageView& image, Point2f origin, Point2f direction,
+                        float distance) {
+  const float reach_x = distance * std::fabs(direction.x) + 1.0f;
+  const float reach_y = distance * std::fabs(direction.y) + 1.0f;
+  return origin.x - reach_x >= -0.5f && origin.y - reach_y >= -0.5f &&
+         origin.x + reach_x <= float(image.width) - 0.5f &&
+         origin.y + reach_y <= float(image.height) - 0.5f;
+}
+
 // Where a ray leaves a square of interior blocks, with the divisions done once per ray.
 class InteriorCrossing {
  public:
@@ -64,16 +116,20 @@ class InteriorCrossing {
         inverse_step_(1.0f / step) {}
 
   // The last step whose point is still in the square of blocks within depth - 1 of the block
-  // of pixel (x, y), where step `current`'s point is: all of them wholly interior. The 0.01 px
-  // margin exceeds the rounding here and in the march's own points, so the step returned is
-  // never outside the square.
+  // of pixel (x, y), where step `current`'s point is: all of them wholly interior.
   int last_step_inside(int x, int y, int depth, int current) const {
+    const int reach = (depth - 1) * kSide;
+    return last_step_in_square(corner_of(x) - reach, corner_of(y) - reach, 2 * reach + kSide,
+                               current);
+  }
+
+  // The last step whose nearest pixel is still in the square of `side` pixels from (x0, y0),
+  // where step `current`'s is. The 0.01 px margin exceeds the rounding here and in the march's
+  // own points, so the step returned is never outside the square.
+  int last_step_in_square(int x0, int y0, int side, int current) const {
     constexpr float kFar = 3.0e38f;
-    const float reach = float(depth - 1) * kSide;
-    // Points whose nearest pixel is in the block starting at x0: [x0 - 0.5, x0 + side - 0.5).
-    const float low_x = float(unsigned(x) / kSide * kSide) - reach - 0.5f;
-    const float low_y = float(unsigned(y) / kSide * kSide) - reach - 0.5f;
-    const float across = 2.0f * reach + kSide;
+    // Points whose nearest pixel is in the square: [x0 - 0.5, x0 + side - 0.5).
+    const float low_x = float(x0) - 0.5f, low_y = float(y0) - 0.5f, across = float(side);
     const float leave_x = moves_x_ ? (low_x + forward_.x * across - origin_.x) * inverse_.x : kFar;
     const float leave_y = moves_y_ ? (low_y + forward_.y * across - origin_.y) * inverse_.y : kFar;
     const float leave = leave_x < leave_y ? leave_x : leave_y;
@@ -82,11 +138,28 @@ class InteriorCrossing {
   }
 
  private:
-  static constexpr unsigned kSide = InteriorBlocks::kSide;
+  static constexpr int kSide = InteriorBlocks::kSide;
+  static int corner_of(int pixel) { return pixel & ~(kSide - 1); }  // of its block; a power of 2
   Point2f origin_, inverse_, forward_;
   bool moves_x_, moves_y_;
   float inverse_step_;
 };
+
+// A quarter of an interior block: the square of pixels the march checks for itself where its
+// block is not wholly interior.
+constexpr int kQuarter = InteriorBlocks::kSide / 2;
+static_assert(kQuarter == 4, "a quarter's row is read as one 32-bit word");
+
+// Whether the quarter from (x0, y0) lies in the frame and all its pixels are 255.
+bool wholly_interior(const ImageView& image, int x0, int y0) {
+  if (x0 + kQuarter > image.width || y0 + kQuarter > image.height) return false;
+  for (int y = y0; y < y0 + kQuarter; ++y) {
+    std::uint32_t four;
+    std::memcpy(&four, image.row(y) + x0, sizeof four);
+    if (four != 0xFFFFFFFFu) return false;
+  }
+  return true;
+}
 
 // The first step k, at most `cap`, whose distance k * step passes `limit` (strictly when
 // `strictly`), by the very comparison a step-by-step loop would make.
@@ -109,23 +182,43 @@ int first_step_past(float limit, float step, bool strictly, int cap) {
 float first_exit(const ImageView& image, const InteriorBlocks* interior, Point2f origin,
                  Point2f direction, float step, float reach) {
   constexpr int kNoCap = 1 << 30;  // the frame is crossed in far fewer steps
-  const int out_of_frame =
-      first_step_past(reach_in_frame(image, origin, direction) - 0.01f, step, false, kNoCap);
-  // Capped just past the frame: an opening wider than the frame leaves the frame first.
-  const int beyond_reach = first_step_past(reach + step, step, true, out_of_frame + 1);
+  int out_of_frame, beyond_reach;
+  if (frame_out_of_reach(image, origin, direction, reach + 2.0f * step)) {
+    // Most rays: the frame's edge is no step's concern, and finding it would cost two divisions
+    // and a search, per ray. The step found is the capped search's, as the cap cannot bind.
+    beyond_reach = first_step_past(reach + step, step, true, kNoCap);
+    out_of_frame = beyond_reach;  // or later: the same steps, the same answer
+  } else {
+    out_of_frame =
+        first_step_past(reach_in_frame(image, origin, direction) - 0.01f, step, false, kNoCap);
+    // Capped just past the frame: an opening wider than the frame leaves the frame first.
+    beyond_reach = first_step_past(reach + step, step, true, out_of_frame + 1);
+  }
   const int last = (beyond_reach < out_of_frame ? beyond_reach : out_of_frame) - 1;
   const InteriorCrossing crossing(origin, direction, step);
+  // Steps up to this one are in a block already found not wholly interior (depth 0), so they
+  // need not look its depth up again: most steps beside the outline are in such blocks.
+  int shallow_until = interior ? 0 : last;
   for (int k = 1; k <= last; ++k) {
     const float t = static_cast<float>(k) * step;
     const Point2f p = origin + t * direction;
     // p lies in [-0.5, size - 0.5), so truncation after +0.5 is the nearest pixel.
     const int x = static_cast<int>(p.x + 0.5f), y = static_cast<int>(p.y + 0.5f);
     if (image.row(y)[x] == 255) {
-      const int depth = interior ? interior->depth(x, y) : 0;
-      if (depth > 0) k = crossing.last_step_inside(x, y, depth, k);
+      if (k <= shallow_until) continue;
+      const int depth = interior->depth(x, y);
+      if (depth > 0) {
+        k = crossing.last_step_inside(x, y, depth, k);
+      } else {
+        // Beside the outline a block is rarely all 255, but its quarters away from it are.
+        const int qx = x & ~(kQuarter - 1), qy = y & ~(kQuarter - 1);
+        const int last_in_quarter = crossing.last_step_in_square(qx, qy, kQuarter, k);
+        if (wholly_interior(image, qx, qy)) k = last_in_quarter;
+        else shallow_until = last_in_quarter;
+      }
       continue;
     }
-    if (part_indicator(image, p.x, p.y) < 0.5f)  // outside, or at the outline
+    if (indicator(image, p.x, p.y) < 0.5f)  // outside, or at the outline
       return crossing_between(image, origin, direction, static_cast<float>(k - 1) * step, t);
   }
   return beyond_reach <= out_of_frame ? kNotWithinReach : kLeftTheFrame;
@@ -135,7 +228,7 @@ float first_exit(const ImageView& image, const InteriorBlocks* interior, Point2f
 // (pointing from inside the part to the point): the pixel just inside it, or a neighbour.
 bool normal_near(const ImageView& image, Point2f point, Point2f towards, Point2f& normal) {
   const Point2f inner = point - 0.5f * towards;
-  const int cx = nearest_pixel(inner.x), cy = nearest_pixel(inner.y);
+  const int cx = nearest(inner.x), cy = nearest(inner.y);
   if (is_boundary(image, cx, cy)) return inward_normal_at(image, cx, cy, normal);
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx)
@@ -147,28 +240,7 @@ bool normal_near(const ImageView& image, Point2f point, Point2f towards, Point2f
 }  // namespace
 
 float part_indicator(const ImageView& image, float x, float y) {
-  // floor() by conversion: the points read here are within a few pixels of the frame.
-  int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
-  if (static_cast<float>(x0) > x) --x0;
-  if (static_cast<float>(y0) > y) --y0;
-  const float ax = x - static_cast<float>(x0), ay = y - static_cast<float>(y0);
-  float corner[4];  // (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1)
-  if (x0 >= 0 && y0 >= 0 && x0 + 1 < image.width && y0 + 1 < image.height) {
-    const std::uint8_t* top_row = image.row(y0) + x0;
-    const std::uint8_t* bottom_row = top_row + image.stride;
-    corner[0] = top_row[0] != 0;
-    corner[1] = top_row[1] != 0;
-    corner[2] = bottom_row[0] != 0;
-    corner[3] = bottom_row[1] != 0;
-  } else {
-    corner[0] = inside(image, x0, y0);
-    corner[1] = inside(image, x0 + 1, y0);
-    corner[2] = inside(image, x0, y0 + 1);
-    corner[3] = inside(image, x0 + 1, y0 + 1);
-  }
-  const float top = (1 - ax) * corner[0] + ax * corner[1];
-  const float bottom = (1 - ax) * corner[2] + ax * corner[3];
-  return (1 - ay) * top + ay * bottom;
+  return indicator(image, x, y);
 }
 
 float segment_inside_fraction(const ImageView& image, Point2f p1, Point2f p2) {
@@ -185,7 +257,7 @@ float segment_inside_fraction(const ImageView& image, Point2f p1, Point2f p2) {
     const Point2f p{p1.x + t * axis.x, p1.y + t * axis.y};
     // Within an interior pixel's square at most the diagonal neighbour of the four bilinear
     // corners can be outside, with weight <= 1/4: inside without the bilinear read.
-    const int px = nearest_pixel(p.x), py = nearest_pixel(p.y);
+    const int px = nearest(p.x), py = nearest(p.y);
     if (image.contains(px, py) && image.at(px, py) == 255) ++count;
     else count += part_indicator(image, p.x, p.y) >= 0.5f;
   }

@@ -75,6 +75,17 @@ float local_orientation_spread(const ImageView& boundary_image, int cx, int cy, 
       for (std::uint64_t found = boundary_bytes(eight); found; found &= found - 1)
         add(row[x + lowest_lane(found)]);
     }
+    if (kEightByteWordsAreNative && x <= x1 && x1 >= 7) {
+      // The eight pixels ending at x1, less those before x already summed: one test, not a byte
+      // loop (a window of 2 * 6 + 1 pixels, the default gripper's, is 8 + 5).
+      const std::uint8_t* last_eight = row + x1 - 7;
+      std::uint64_t eight;
+      std::memcpy(&eight, last_eight, sizeof eight);
+      const std::uint64_t unsummed = lanes_from(x, x1);
+      for (std::uint64_t found = boundary_bytes(eight) & unsummed; found; found &= found - 1)
+        add(last_eight[lowest_lane(found)]);
+      continue;
+    }
     for (; x <= x1; ++x)
       if (row[x] != 0 && row[x] != 255) add(row[x]);
   }
