@@ -107,7 +107,8 @@ TEST_CASE("the shortcut never rejects a candidate that sliding frees, on thousan
 TEST_CASE("a pad counts every mask pixel in its rectangle, in every byte position and length") {
   // Pads along +x and -x, their edges between pixel centres, on a mask whose non-background
   // pixels follow no byte pattern: the count must be the pixels whose centres the rectangle
-  // holds, off-frame ones included, whatever the row's length and alignment in eight bytes.
+  // holds, off-frame ones included (also of pads wholly beside the frame), whatever the row's
+  // length and alignment in eight bytes.
   Canvas mask(40, 30);
   for (int y = 0; y < mask.height; ++y)
     for (int x = 0; x < mask.width; ++x) mask.at(x, y) = ((x * 5 + y * 3) % 7 < 3) ? 2 : 0;
@@ -123,9 +124,6 @@ TEST_CASE("a pad counts every mask pixel in its rectangle, in every byte positio
         const float from = sense > 0 ? x + near : x - far, to = sense > 0 ? x + far : x - near;
         const auto near_a_centre = [](float v) { return std::fabs(v - std::round(v)) < 1e-3f; };
         if (near_a_centre(from) || near_a_centre(to)) continue;  // rounding decides there
-        // Rows wholly beside the frame are counted from the frame's edge (more than the row);
-        // pads that overlap the frame's columns are what is checked here.
-        if (std::ceil(from) > float(view.width - 1) || std::floor(to) < 0.0f) continue;
         int expected = 0;
         for (int py = int(std::ceil(y - half_width)); py <= int(std::floor(y + half_width)); ++py)
           for (int px = int(std::ceil(from)); px <= int(std::floor(to)); ++px)
