@@ -40,7 +40,7 @@ void narrow_to_slab(const Slab& slab, float y, float& x_low, float& x_high) {
 static_assert(kMaskBackground == 0, "a finger hits every mask byte that is not 0");
 
 int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
-  if (y < 0 || y >= mask.height) return x1 - x0 + 1;
+  if (y < 0 || y >= mask.height || x1 < 0 || x0 >= mask.width) return x1 - x0 + 1;
   int hits = 0;
   if (x0 < 0) hits += -x0, x0 = 0;
   if (x1 >= mask.width) hits += x1 - mask.width + 1, x1 = mask.width - 1;
