@@ -49,13 +49,25 @@ struct Kernel {
 
 constexpr Kernel kKernel{};
 
-// The 13 bits of row y from column x - kRadius on, bit 0 first.
-unsigned row_pattern(const PartBits& bits, int x, int y) {
-  const int position = x - kRadius + kPadBits;
-  const int word = position >> 6, offset = position & 63;
-  std::uint64_t value = bits.words[y][word] >> offset;
-  if (offset > 64 - kSpan) value |= bits.words[y][word + 1] << (64 - offset);
-  return static_cast<unsigned>(value) & (kPatterns - 1);
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "row bit k is bit k % 8 of byte k / 8");
+static_assert(kSpan + 7 <= 32, "one 32-bit load holds a window row at any bit offset");
+
+// Where the 13 bits from column x - kRadius on sit in every row: the same byte and shift for
+// all 13 rows of a window, so they are found once per pixel, and each row is then one
+// unaligned 32-bit load (cheap on x86-64 and the Cortex-M7 alike) instead of a word pair.
+struct WindowColumn {
+  int byte;
+  int shift;
+  explicit WindowColumn(int x)
+      : byte((x - kRadius + kPadBits) >> 3), shift((x - kRadius + kPadBits) & 7) {}
+};
+
+// The 13 bits of row y at `column`, bit 0 first. The padding words keep the load in the row.
+unsigned row_pattern(const PartBits& bits, WindowColumn column, int y) {
+  std::uint32_t value;
+  std::memcpy(&value, reinterpret_cast<const unsigned char*>(bits.words[y]) + column.byte,
+              sizeof value);
+  return (value >> column.shift) & (kPatterns - 1);
 }
 
 // The part bit (bit 0: kMaskPart is odd, kMaskObstacle and kMaskBackground even) of eight
@@ -102,13 +114,16 @@ void pack_part_bits(const ImageView& mask, const PartSummary& part, PartBits& bi
 }
 
 bool inward_normal(const PartBits& bits, int x, int y, Point2f& normal) {
+  const WindowColumn column(x);
   float gx = 0, gy = 0;
-  for (int j = -kRadius; j <= kRadius; ++j) {
-    const int row = y + j;
-    if (row < 0 || row >= bits.height) continue;
-    const unsigned pattern = row_pattern(bits, x, row);
-    gx += kKernel.row_derivative[pattern] * kKernel.gauss[j + kRadius];
-    gy += kKernel.row_gauss[pattern] * kKernel.derivative[j + kRadius];
+  // Rows off the frame add nothing; inside it the loop has no test. Sums stay in row order, so
+  // the floats are those of one loop over the window.
+  const int first = y - kRadius < 0 ? kRadius - y : 0;
+  const int last = y + kRadius >= bits.height ? kRadius + bits.height - 1 - y : kSpan - 1;
+  for (int k = first; k <= last; ++k) {
+    const unsigned pattern = row_pattern(bits, column, y - kRadius + k);
+    gx += kKernel.row_derivative[pattern] * kKernel.gauss[k];
+    gy += kKernel.row_gauss[pattern] * kKernel.derivative[k];
   }
   const float magnitude_sq = gx * gx + gy * gy;
   const float floor = 0.05f * kKernel.straight_edge;
