@@ -81,6 +81,30 @@ std::uint64_t part_bits_of_eight(const std::uint8_t* bytes) {
 static_assert((kMaskPart & 1) == 1 && (kMaskObstacle & 1) == 0 && (kMaskBackground & 1) == 0,
               "part_bits_of_eight reads the part from bit 0 of the mask");
 
+// Word w of a row's bits. A word wholly in the frame, all but the edge ones, takes eight
+// multiplies and no test; only in a word the frame's edge cuts is each chunk tested.
+std::uint64_t packed_word(const std::uint8_t* row, int w, int width) {
+  const int x0 = (w << 6) - kPadBits;
+  std::uint64_t value = 0;
+  if (x0 >= 0 && x0 + 64 <= width) {
+    for (int chunk = 0; chunk < 8; ++chunk)
+      value |= part_bits_of_eight(row + x0 + chunk * 8) << (chunk * 8);
+    return value;
+  }
+  for (int chunk = 0; chunk < 8; ++chunk) {
+    const int x = x0 + chunk * 8;
+    std::uint64_t eight = 0;
+    if (x >= 0 && x + 8 <= width) {
+      eight = part_bits_of_eight(row + x);
+    } else {
+      for (int i = 0; i < 8; ++i)
+        if (x + i >= 0 && x + i < width && row[x + i] == kMaskPart) eight |= 1u << i;
+    }
+    value |= eight << (chunk * 8);
+  }
+  return value;
+}
+
 }  // namespace
 
 void pack_part_bits(const ImageView& mask, const PartSummary& part, PartBits& bits) {
@@ -95,21 +119,7 @@ void pack_part_bits(const ImageView& mask, const PartSummary& part, PartBits& bi
     const std::uint8_t* row = mask.row(y);
     row_words[first_word - 1] = 0;
     row_words[last_word + 1] = 0;
-    for (int w = first_word; w <= last_word; ++w) {
-      std::uint64_t value = 0;
-      for (int chunk = 0; chunk < 8; ++chunk) {
-        const int x = (w << 6) - kPadBits + chunk * 8;
-        std::uint64_t eight = 0;
-        if (x >= 0 && x + 8 <= mask.width) {
-          eight = part_bits_of_eight(row + x);
-        } else {
-          for (int i = 0; i < 8; ++i)
-            if (x + i >= 0 && x + i < mask.width && row[x + i] == kMaskPart) eight |= 1u << i;
-        }
-        value |= eight << (chunk * 8);
-      }
-      row_words[w] = value;
-    }
+    for (int w = first_word; w <= last_word; ++w) row_words[w] = packed_word(row, w, mask.width);
   }
 }
 
