@@ -123,18 +123,28 @@ void pack_part_bits(const ImageView& mask, const PartSummary& part, PartBits& bi
   }
 }
 
-bool inward_normal(const PartBits& bits, int x, int y, Point2f& normal) {
-  const WindowColumn column(x);
-  float gx = 0, gy = 0;
-  // Rows off the frame add nothing; inside it the loop has no test. Sums stay in row order, so
-  // the floats are those of one loop over the window.
-  const int first = y - kRadius < 0 ? kRadius - y : 0;
-  const int last = y + kRadius >= bits.height ? kRadius + bits.height - 1 - y : kSpan - 1;
+// The window's sums over rows [first, last] of it, in row order: the floats of one loop over
+// the window, whatever rows it skips.
+void window_gradient(const PartBits& bits, WindowColumn column, int top, int first, int last,
+                     float& gx, float& gy) {
   for (int k = first; k <= last; ++k) {
-    const unsigned pattern = row_pattern(bits, column, y - kRadius + k);
+    const unsigned pattern = row_pattern(bits, column, top + k);
     gx += kKernel.row_derivative[pattern] * kKernel.gauss[k];
     gy += kKernel.row_gauss[pattern] * kKernel.derivative[k];
   }
+}
+
+bool inward_normal(const PartBits& bits, int x, int y, Point2f& normal) {
+  const WindowColumn column(x);
+  const int top = y - kRadius;
+  float gx = 0, gy = 0;
+  // Rows off the frame add nothing. Most windows have none: a loop of constant length then,
+  // which the compiler lays out without a test per row.
+  if (top >= 0 && top + kSpan <= bits.height)
+    window_gradient(bits, column, top, 0, kSpan - 1, gx, gy);
+  else
+    window_gradient(bits, column, top, top < 0 ? -top : 0,
+                    top + kSpan > bits.height ? bits.height - 1 - top : kSpan - 1, gx, gy);
   const float magnitude_sq = gx * gx + gy * gy;
   const float floor = 0.05f * kKernel.straight_edge;
   if (magnitude_sq < floor * floor) return false;
