@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "byte_lanes.hpp"
 #include "quadgrasp/deterministic_math.hpp"
 #include "quadgrasp/segmentation.hpp"
 #include "quadgrasp/surface_normal.hpp"
@@ -82,7 +83,7 @@ std::size_t count_boundary(const PartBits& bits, const PartSummary& part, int fi
   std::size_t count = 0;
   for (int y = part.min_y; y <= part.max_y; ++y)
     for (int w = first_word; w <= last_word; ++w)
-      count += static_cast<std::size_t>(__builtin_popcountll(boundary_bits(bits, y, w)));
+      count += static_cast<std::size_t>(bits_set(boundary_bits(bits, y, w)));
   return count;
 }
 

@@ -32,6 +32,15 @@ inline int lanes_set(std::uint64_t high_bits) {
   return static_cast<int>(((high_bits >> 7) * 0x0101010101010101ull) >> 56);
 }
 
+// The set bits of a word, in registers: popcount is a library call on baseline x86-64 and on
+// the Cortex-M7. Pairs, then nibbles, then bytes are summed in place; a multiply adds the bytes.
+inline int bits_set(std::uint64_t word) {
+  word -= (word >> 1) & 0x5555555555555555ull;
+  word = (word & 0x3333333333333333ull) + ((word >> 2) & 0x3333333333333333ull);
+  word = (word + (word >> 4)) & 0x0F0F0F0F0F0F0F0Full;
+  return static_cast<int>((word * 0x0101010101010101ull) >> 56);
+}
+
 // The byte index of the lowest set lane.
 inline int lowest_lane(std::uint64_t high_bits) { return __builtin_ctzll(high_bits) / 8; }
 
