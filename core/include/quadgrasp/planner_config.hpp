@@ -112,7 +112,7 @@ struct PlannerConfig {
   // section III), up to half the finger width less 1 px. False: centred pads only.
   bool off_centre_fingers = true;
   // The work budget: first contacts one plan may examine. It bounds the worst case (a comb or a
-  // noise texture otherwise fills the node pool); 1024 keeps a real part's plan under 1 ms on the
+  // noise texture otherwise fills the node pool); 1024 keeps a real part's plan near 1 ms on the
   // bench's host, yet 3.5 times what the hungriest real grasp of the development images needs
   // (287 contacts). A part without a grasp mostly ends by spending it (docs/algorithm.md,
   // section 9); a cell without a deadline raises it (--max-contacts).
