@@ -118,8 +118,9 @@ struct PlannerConfig {
   // section 9); a cell without a deadline raises it (--max-contacts).
   std::uint32_t max_first_contacts = 1024;
   int alternatives = kMaxAlternatives;// how many runner-up grasps to return, <= kMaxAlternatives
-  // When the chosen part has no grasp (Status::NoGrasp), the next parts in order are planned,
-  // up to this many; the result's part.rank says which one was. 0: the chosen part only.
+  // When the chosen part's search ends without a grasp (NoGrasp, or BudgetSpent, PoolFull,
+  // CandidatesDropped), the next parts in order are planned, up to this many; the result's
+  // part.rank says which one was. 0: the chosen part only.
   int part_fallbacks = kMaxPartFallbacks;
 };
 
