@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "floor_to_int.hpp"
+#include "quadgrasp/floor_to_int.hpp"
 
 namespace quadgrasp {
 namespace {

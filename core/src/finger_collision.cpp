@@ -4,7 +4,7 @@
 #include <cstring>
 
 #include "byte_lanes.hpp"
-#include "floor_to_int.hpp"
+#include "quadgrasp/floor_to_int.hpp"
 #include "quadgrasp/search_limits.hpp"
 #include "quadgrasp/segmentation.hpp"
 

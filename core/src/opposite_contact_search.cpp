@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "floor_to_int.hpp"
+#include "quadgrasp/floor_to_int.hpp"
 #include "quadgrasp/deterministic_math.hpp"
 #include "quadgrasp/search_limits.hpp"
 
@@ -15,16 +15,12 @@ constexpr float kSegmentSampleStep = 0.5f;  // px, as the independent checker sa
 constexpr float kNotWithinReach = -1.0f;
 constexpr float kLeftTheFrame = -2.0f;
 
-// nearest_pixel(), but without std::floor's long sequence where floor_to_int() avoids it: the
-// normals' probes and the segment's samples round four times a contact.
-int nearest(float v) { return floor_to_int(v + 0.5f); }
-
 bool inside(const ImageView& image, int x, int y) {
   return image.contains(x, y) && image.at(x, y) != 0;
 }
 
 bool inside_near(const ImageView& image, Point2f p) {
-  return inside(image, nearest(p.x), nearest(p.y));
+  return inside(image, nearest_pixel(p.x), nearest_pixel(p.y));
 }
 
 bool is_boundary(const ImageView& image, int x, int y) {
@@ -228,7 +224,7 @@ float first_exit(const ImageView& image, const InteriorBlocks* interior, Point2f
 // (pointing from inside the part to the point): the pixel just inside it, or a neighbour.
 bool normal_near(const ImageView& image, Point2f point, Point2f towards, Point2f& normal) {
   const Point2f inner = point - 0.5f * towards;
-  const int cx = nearest(inner.x), cy = nearest(inner.y);
+  const int cx = nearest_pixel(inner.x), cy = nearest_pixel(inner.y);
   if (is_boundary(image, cx, cy)) return inward_normal_at(image, cx, cy, normal);
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx)
@@ -257,7 +253,7 @@ float segment_inside_fraction(const ImageView& image, Point2f p1, Point2f p2) {
     const Point2f p{p1.x + t * axis.x, p1.y + t * axis.y};
     // Within an interior pixel's square at most the diagonal neighbour of the four bilinear
     // corners can be outside, with weight <= 1/4: inside without the bilinear read.
-    const int px = nearest(p.x), py = nearest(p.y);
+    const int px = nearest_pixel(p.x), py = nearest_pixel(p.y);
     if (image.contains(px, py) && image.at(px, py) == 255) ++count;
     else count += part_indicator(image, p.x, p.y) >= 0.5f;
   }

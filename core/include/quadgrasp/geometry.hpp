@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "quadgrasp/floor_to_int.hpp"
+
 namespace quadgrasp {
 
 struct Point2f {
@@ -19,6 +21,6 @@ inline float cross(Point2f a, Point2f b) { return a.x * b.y - a.y * b.x; }
 inline float length(Point2f a) { return std::sqrt(dot(a, a)); }
 
 // The pixel whose square holds coordinate v (halves round up).
-inline int nearest_pixel(float v) { return static_cast<int>(std::floor(v + 0.5f)); }
+inline int nearest_pixel(float v) { return floor_to_int(v + 0.5f); }
 
 }  // namespace quadgrasp
