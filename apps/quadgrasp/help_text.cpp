@@ -28,7 +28,7 @@ namespace quadgrasp::cli {
   "                      (default 0.45,0.40,0.15)\n"                                           \
   "  --max-level N       deepest quadtree level searched, 1..12 (default 10)\n"                \
   "  --max-contacts N    work budget: first contacts one plan may examine before it ends\n"   \
-  "                      as budget spent, 1..1000000 (default 1024)\n"                       \
+  "                      as budget spent, 1..1000000 (default 768)\n"                        \
   "  --next-level-check photos|off|always  search one level past the first that yields\n"    \
   "                      a grasp and keep the cheaper: on photos that needed no noise\n"      \
   "                      clean-up, never (the paper's early stopping) or on every frame\n"   \

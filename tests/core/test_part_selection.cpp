@@ -11,11 +11,12 @@ using namespace quadgrasp::test;
 
 namespace {
 
-// A 240 x 240 square (wider than the 160 px opening every way: no grasp) at the left and a
-// 60 x 40 bar (graspable) at the right, both wholly in view.
+// A 170 x 170 square (wider than the 160 px opening every way: no grasp; its outline of 676
+// pixels is searched whole within the default work budget, so the answer is NoGrasp, not
+// BudgetSpent) at the left and a 60 x 40 bar (graspable) at the right, both wholly in view.
 Canvas wide_square_and_bar() {
   Canvas canvas(640, 480);
-  canvas.fill_rectangle(170, 240, 240, 240, 0);
+  canvas.fill_rectangle(170, 240, 170, 170, 0);
   canvas.fill_rectangle(500, 240, 60, 40, 0);
   return canvas;
 }
@@ -28,11 +29,12 @@ Canvas two_bars() {
   return canvas;
 }
 
-// Two squares, both wider than the opening every way: neither has a grasp.
+// Two squares, both wider than the opening every way and searched whole within the default
+// budget: neither has a grasp.
 Canvas two_wide_squares() {
   Canvas canvas(640, 480);
-  canvas.fill_rectangle(170, 240, 240, 240, 0);
-  canvas.fill_rectangle(480, 240, 200, 200, 0);
+  canvas.fill_rectangle(170, 240, 170, 170, 0);
+  canvas.fill_rectangle(480, 240, 165, 165, 0);
   return canvas;
 }
 

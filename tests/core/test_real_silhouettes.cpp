@@ -74,6 +74,6 @@ TEST_CASE("Work budget: the default plans every real image as an unlimited budge
     CHECK(r.status == Status::Ok);
     CHECK(r.candidates == free_search.candidates);
     CHECK(r.grasp.cost == free_search.grasp.cost);
-    CHECK(3 * free_search.candidates <= bounded.max_first_contacts);
+    CHECK(5 * free_search.candidates <= 2 * bounded.max_first_contacts);
   }
 }

@@ -16,10 +16,11 @@ ScenePlan& shared_scene() {
   return scene;
 }
 
-// A square without a grasp (wider than the opening), two graspable bars, a clipped square.
+// A square without a grasp (wider than the opening, its outline searched whole within the
+// default budget), two graspable bars, a clipped square.
 Canvas square_two_bars_and_clipped() {
   Canvas canvas(640, 480);
-  canvas.fill_rectangle(170, 240, 240, 240, 0);
+  canvas.fill_rectangle(170, 240, 170, 170, 0);
   canvas.fill_rectangle(450, 120, 90, 50, 0);
   canvas.fill_rectangle(450, 360, 60, 40, 0);
   canvas.fill_rectangle(630, 240, 40, 40, 0);  // touches the right border
@@ -48,7 +49,7 @@ TEST_CASE("Scene: every part is planned in order, clipped ones listed after") {
           Status::Ok);
   REQUIRE(scene.count == 4);
   CHECK(scene.parts[0].status == Status::NoGrasp);
-  CHECK(scene.parts[0].part.area_px == 240u * 240u);
+  CHECK(scene.parts[0].part.area_px == 170u * 170u);
   CHECK(scene.parts[1].status == Status::Ok);
   CHECK(std::abs(scene.parts[1].part.centroid.y - 120.0f) < 2.0f);
   CHECK(scene.parts[2].status == Status::Ok);
@@ -70,8 +71,8 @@ TEST_CASE("Scene: the chosen result is plan()'s, hand-over included, and the wor
   two_bars.fill_rectangle(480, 240, 60, 40, 0);
   check_chosen_is_plans(two_bars, Status::Ok);  // the first choice has a grasp
   Canvas two_squares(640, 480);
-  two_squares.fill_rectangle(170, 240, 240, 240, 0);
-  two_squares.fill_rectangle(480, 240, 200, 200, 0);
+  two_squares.fill_rectangle(170, 240, 170, 170, 0);
+  two_squares.fill_rectangle(480, 240, 165, 165, 0);
   check_chosen_is_plans(two_squares, Status::NoGrasp);  // none has: the first choice
   PlannerConfig small_budget;
   small_budget.max_first_contacts = 12;  // the squares spend it, the bars' level 1 does not

@@ -112,11 +112,12 @@ struct PlannerConfig {
   // section III), up to half the finger width less 1 px. False: centred pads only.
   bool off_centre_fingers = true;
   // The work budget: first contacts one plan may examine. It bounds the worst case (a comb or a
-  // noise texture otherwise fills the node pool); 1024 keeps a real part's plan near 1 ms on the
-  // bench's host, yet 3.5 times what the hungriest real grasp of the development images needs
-  // (287 contacts). A part without a grasp mostly ends by spending it (docs/algorithm.md,
-  // section 9); a cell without a deadline raises it (--max-contacts).
-  std::uint32_t max_first_contacts = 1024;
+  // noise texture otherwise fills the node pool); 768 keeps a part without a grasp under 1 ms on
+  // the bench's host, yet is 2.7 times what the hungriest real grasp of the development images
+  // needs (287 contacts) and more than that part's whole ten-level search (313). A part without
+  // a grasp mostly ends by spending it (docs/algorithm.md, section 9); a cell without a deadline
+  // raises it (--max-contacts).
+  std::uint32_t max_first_contacts = 768;
   int alternatives = kMaxAlternatives;// how many runner-up grasps to return, <= kMaxAlternatives
   // When the chosen part's search ends without a grasp (NoGrasp, or BudgetSpent, PoolFull,
   // CandidatesDropped), the next parts in order are planned, up to this many; the result's
