@@ -12,6 +12,16 @@ namespace quadgrasp {
 namespace {
 
 constexpr float kSegmentSampleStep = 0.5f;  // px, as the independent checker samples
+
+// Whether a crossing's bisection reads three points a round instead of one: 50% more reads, but
+// a chain of three rounds, not six, of dependent reads. It pays where the core runs independent
+// reads side by side (x86-64 and AArch64 cores); the 32-bit ARM targets, the Cortex-M7 among
+// them, count instructions more than latency, and keep one read a halving.
+#if defined(__x86_64__) || defined(__aarch64__)
+constexpr bool kSpeculativeBisection = true;
+#else
+constexpr bool kSpeculativeBisection = false;
+#endif
 constexpr float kNotWithinReach = -1.0f;
 constexpr float kLeftTheFrame = -2.0f;
 
@@ -66,10 +76,35 @@ float crossing_between(const ImageView& image, Point2f origin, Point2f direction
            p.y < float(image.height) - 1.01f;
   };
   const bool in_frame = cell_in_frame(a) && cell_in_frame(b);
-  for (int i = 0; i < kBisectionSteps; ++i) {
+  const auto inside_at = [&](float t) {
+    const Point2f p = origin + t * direction;
+    return indicator(image, p.x, p.y, in_frame) >= 0.5f;
+  };
+  int steps = kBisectionSteps;
+  if (kSpeculativeBisection) {
+    // Two halvings a round: the middle and both quarter points are read at once, then the
+    // quarter on the kept side decides. The same points as one halving at a time (a quarter
+    // point is the middle of the half kept), so the same crossing to the bit, but the three
+    // reads overlap instead of each waiting for the last.
+    for (; steps >= 2; steps -= 2) {
+      const float middle = 0.5f * (a + b);
+      const float low_quarter = 0.5f * (a + middle), high_quarter = 0.5f * (middle + b);
+      const bool middle_inside = inside_at(middle);
+      const bool low_inside = inside_at(low_quarter), high_inside = inside_at(high_quarter);
+      if (middle_inside) {
+        a = middle;
+        if (high_inside) a = high_quarter;
+        else b = high_quarter;
+      } else {
+        b = middle;
+        if (low_inside) a = low_quarter;
+        else b = low_quarter;
+      }
+    }
+  }
+  for (; steps > 0; --steps) {
     const float middle = 0.5f * (a + b);
-    const Point2f p = origin + middle * direction;
-    if (indicator(image, p.x, p.y, in_frame) >= 0.5f) a = middle;
+    if (inside_at(middle)) a = middle;
     else b = middle;
   }
   return 0.5f * (a + b);
