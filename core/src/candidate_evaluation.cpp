@@ -71,8 +71,7 @@ void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, LevelStat
     return;
   }
   ++stats.acceptable;
-  if (!store_candidate(workspace_.candidates, workspace_.candidate_count,
-                       kMaxCandidatesPerLevel, c)) {
+  if (!store_candidate(workspace_, c)) {
     dropped_candidates_ = true;
     result_.truncated = true;
   }
@@ -136,13 +135,13 @@ bool CandidateEvaluation::distinct_from_chosen(const ContactPair& contacts, int 
 }
 
 bool CandidateEvaluation::select(int level, float best_cost) {
-  Candidate* first = workspace_.candidates;
-  Candidate* last = first + workspace_.candidate_count;
-  std::sort(first, last, cheaper);
+  sort_candidates(workspace_);
+  const std::uint32_t count = workspace_.candidate_count;
   workspace_.candidate_count = 0;
   const ImageView mask = workspace_.part_mask();
   int chosen = 0, slid_collisions = 0;
-  for (Candidate* c = first; c != last && chosen <= config_.alternatives; ++c) {
+  for (std::uint32_t k = 0; k < count && chosen <= config_.alternatives; ++k) {
+    const Candidate* c = &workspace_.candidates[workspace_.candidate_order[k]];
     // An earlier level did better. Not a break: the order is by 0.01 steps, then width, so a
     // cheaper candidate may still follow.
     if (chosen == 0 && c->cost >= best_cost) continue;

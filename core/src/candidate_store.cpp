@@ -2,44 +2,71 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "quadgrasp/floor_to_int.hpp"
 
 namespace quadgrasp {
 namespace {
 
-// floor(cost * 100), as a float. Sorting a level's candidates compares thousands of pairs, two
-// floors each: by floor_of_small() for the usual costs (-0 becomes +0, which compares equal).
+// floor(cost * 100), as a float: by floor_of_small() for the usual costs.
 float cost_step(float cost) {
   const float scaled = cost * 100.0f;
   if (kFloorIsOneInstruction || !truncation_is_exact(scaled)) return std::floor(scaled);
   return static_cast<float>(floor_of_small(scaled));
 }
 
-}  // namespace
-
-bool cheaper(const Candidate& a, const Candidate& b) {
-  const float step_a = cost_step(a.cost), step_b = cost_step(b.cost);
-  if (step_a != step_b) return step_a < step_b;
-  if (a.contacts.width != b.contacts.width) return a.contacts.width < b.contacts.width;
-  if (a.cost != b.cost) return a.cost < b.cost;
-  if (a.contacts.p1.y != b.contacts.p1.y) return a.contacts.p1.y < b.contacts.p1.y;
-  return a.contacts.p1.x < b.contacts.p1.x;
+// Bits of a float (not NaN) that compare as unsigned integers the way the float does: the
+// negatives' order reversed below the positives, and -0 made +0, which compares equal to it.
+std::uint32_t ordered_bits(float value) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  if (value == 0.0f) bits = 0;
+  return bits & 0x80000000u ? ~bits : bits | 0x80000000u;
 }
 
-bool store_candidate(Candidate* candidates, std::uint32_t& count, std::uint32_t capacity,
-                     const Candidate& candidate) {
-  if (count < capacity) {
-    candidates[count++] = candidate;
-    std::push_heap(candidates, candidates + count, cheaper);
+std::uint64_t pair_of(float high, float low) {
+  return std::uint64_t(ordered_bits(high)) << 32 | ordered_bits(low);
+}
+
+struct ByRank {
+  const CandidateRank* ranks;
+  bool operator()(std::uint16_t a, std::uint16_t b) const { return ranks[a] < ranks[b]; }
+};
+
+}  // namespace
+
+CandidateRank rank_of(const Candidate& c) {
+  return {pair_of(cost_step(c.cost), c.contacts.width), pair_of(c.cost, c.contacts.p1.y),
+          ordered_bits(c.contacts.p1.x)};
+}
+
+bool store_candidate(Workspace& ws, const Candidate& candidate) {
+  std::uint16_t* order = ws.candidate_order;
+  std::uint32_t& count = ws.candidate_count;
+  const ByRank by_rank{ws.candidate_ranks};
+  const CandidateRank rank = rank_of(candidate);
+  if (count < kMaxCandidatesPerLevel) {
+    ws.candidates[count] = candidate;
+    ws.candidate_ranks[count] = rank;
+    order[count] = static_cast<std::uint16_t>(count);
+    ++count;
+    std::push_heap(order, order + count, by_rank);
     return true;
   }
-  if (capacity > 0 && cheaper(candidate, candidates[0])) {
-    std::pop_heap(candidates, candidates + count, cheaper);
-    candidates[count - 1] = candidate;
-    std::push_heap(candidates, candidates + count, cheaper);
+  if (rank < ws.candidate_ranks[order[0]]) {
+    std::pop_heap(order, order + count, by_rank);
+    const std::uint16_t slot = order[count - 1];  // the costliest's, now free
+    ws.candidates[slot] = candidate;
+    ws.candidate_ranks[slot] = rank;
+    std::push_heap(order, order + count, by_rank);
   }
   return false;
+}
+
+void sort_candidates(Workspace& ws) {
+  std::sort(ws.candidate_order, ws.candidate_order + ws.candidate_count,
+            ByRank{ws.candidate_ranks});
 }
 
 }  // namespace quadgrasp

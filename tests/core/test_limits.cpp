@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 #include "candidate_evaluation.hpp"
 #include "candidate_store.hpp"
@@ -95,9 +96,9 @@ TEST_CASE("with early stopping off, a cheaper grasp of a later level is not skip
   config.early_stopping = false;
   PlanResult result;
   CandidateEvaluation evaluation(config, ws, result);
-  ws.candidates[0] = candidate_across(20.0f, 40.0f, 32.0f, 0.309f);  // narrower, costlier
-  ws.candidates[1] = candidate_across(20.0f, 42.0f, 30.0f, 0.301f);
-  ws.candidate_count = 2;
+  ws.candidate_count = 0;
+  store_candidate(ws, candidate_across(20.0f, 40.0f, 32.0f, 0.309f));  // narrower, costlier
+  store_candidate(ws, candidate_across(20.0f, 42.0f, 30.0f, 0.301f));
   const float best_of_earlier_levels = 0.305f;
   REQUIRE(evaluation.select(3, best_of_earlier_levels));
   CHECK(result.grasp.cost == Approx(0.301f));
@@ -134,6 +135,45 @@ TEST_CASE("candidates are ordered by whole 0.01 steps of cost, as floor(cost * 1
           ++compared;
         }
   CHECK(compared == 17 * 17 * 9);
+}
+
+TEST_CASE("a candidate's integer rank orders candidates as comparing their floats does") {
+  // The store compares ranks, not floats: every field's order must survive the mapping to bits,
+  // -0 must tie with +0 as the float compare does, and negatives must order below positives.
+  const auto by_floats = [](const Candidate& a, const Candidate& b) {
+    const float step_a = std::floor(a.cost * 100.0f), step_b = std::floor(b.cost * 100.0f);
+    if (step_a != step_b) return step_a < step_b;
+    if (a.contacts.width != b.contacts.width) return a.contacts.width < b.contacts.width;
+    if (a.cost != b.cost) return a.cost < b.cost;
+    if (a.contacts.p1.y != b.contacts.p1.y) return a.contacts.p1.y < b.contacts.p1.y;
+    return a.contacts.p1.x < b.contacts.p1.x;
+  };
+  const float inf = std::numeric_limits<float>::infinity();
+  const float tiny = std::numeric_limits<float>::denorm_min();
+  const float values[] = {0.0f, -0.0f, tiny, -tiny, 0.3f, 0.301f, -0.3f, 2.0f, -2.0f, inf, -inf};
+  std::vector<Candidate> candidates;
+  for (float cost : {0.0f, -0.0f, 0.3f, 0.301f, -0.3f, inf})
+    for (float width : {0.0f, -0.0f, 2.0f, 20.0f})
+      for (float y : values)
+        for (float x : {0.0f, -0.0f, -tiny, 5.0f, -5.0f}) {
+          Candidate c = candidate_across(x, x + 1.0f, y, cost);
+          c.contacts.width = width;
+          candidates.push_back(c);
+        }
+  long ties = 0;
+  for (const Candidate& a : candidates)
+    for (const Candidate& b : candidates) {
+      const bool expected = by_floats(a, b);
+      if (cheaper(a, b) != expected) {
+        INFO("cost " << a.cost << " " << b.cost << ", width " << a.contacts.width << " "
+                     << b.contacts.width << ", y " << a.contacts.p1.y << " " << b.contacts.p1.y
+                     << ", x " << a.contacts.p1.x << " " << b.contacts.p1.x);
+        REQUIRE(cheaper(a, b) == expected);
+      }
+      ties += !expected && !by_floats(b, a);
+    }
+  // Ties between different bit patterns (-0 and +0) are among those checked.
+  CHECK(ties > long(candidates.size()));
 }
 
 TEST_CASE("a frame without a part reports a finite centroid") {

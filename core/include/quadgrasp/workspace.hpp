@@ -24,6 +24,17 @@ struct Candidate {
   float center_distance;
 };
 
+// A candidate's place in the order of checks (candidate_store.hpp) as integers: its step, width,
+// cost and position, each mapped to bits that order as the float does. Comparing two ranks
+// costs two or three integer compares instead of two floors and up to five float compares.
+struct CandidateRank {
+  std::uint64_t step_and_width;
+  std::uint64_t cost_and_y;
+  std::uint32_t x;
+};
+
+static_assert(kMaxCandidatesPerLevel <= 65536, "candidate indices are stored as uint16");
+
 struct Workspace {
   std::uint8_t part_mask_pixels[kMaxPixels];
   // Segmentation's runs are dead once it has written the part mask, and the boundary image is
@@ -36,7 +47,10 @@ struct Workspace {
   InteriorBlocks interior_blocks;  // of the boundary image
   BoundaryList boundary;
   NodePool windows;
+  // The stored candidates stay in the slots they arrived in; the store orders their indices.
   Candidate candidates[kMaxCandidatesPerLevel];
+  CandidateRank candidate_ranks[kMaxCandidatesPerLevel];  // of candidates[i]
+  std::uint16_t candidate_order[kMaxCandidatesPerLevel];  // indices into candidates
   std::uint32_t candidate_count;
   int width;
   int height;
