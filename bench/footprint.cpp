@@ -39,6 +39,7 @@ QuadgraspFootprint make_footprint() {
   add("interior blocks", sizeof(Workspace::interior_blocks), 0);
   add("boundary list", sizeof(Workspace::boundary), 0);
   add("node pool", sizeof(Workspace::windows), 0);
+  add("midline hits", sizeof(Workspace::midline_hits), 0);
   add("candidates", sizeof(Workspace::candidates) + sizeof(Workspace::candidate_ranks) +
                         sizeof(Workspace::candidate_order),
       0);

@@ -42,26 +42,24 @@ struct MidlineMarks {
   }
 };
 
-// Boundary pixel (x, y) as one number, for matching contacts to list indices. The top bit is
-// set: a key never equals a list index (those stay below 2^31), so keys and the indices that
-// replace them can share one array.
-constexpr std::uint32_t kKeyBit = 0x80000000u;
-std::uint32_t pixel_key(int x, int y) { return kKeyBit | std::uint32_t(x) << 16 | std::uint32_t(y); }
-static_assert(kMaxWidth < 32768 && kMaxBoundaryPixels < kKeyBit, "keys and indices must not meet");
+bool listed(const std::uint32_t* out, int written, std::uint32_t index) {
+  for (int k = 0; k < written; ++k)
+    if (out[k] == index) return true;
+  return false;
+}
 
-// Appends the key of the middle pixel of each run of adjacent marks in [begin, end), in order,
-// to keys[written..); `key_at` turns a position along the midline into a pixel key. A midline of
-// n pixels has at most (n + 1) / 2 runs, so kContactsPerWindow keys always fit.
-template <typename KeyAt>
-int run_middles(const MidlineMarks& marks, int begin, int end, KeyAt key_at, std::uint32_t* keys,
-                int written) {
+// Appends the list index of the middle pixel of each run of adjacent marks in [begin, end), in
+// order, to out[written..); `index_at[i]` is the index of the pixel marked at position i. Only
+// the middle at `crossing`, where the other midline crosses, can be listed already. A midline of
+// n pixels has at most (n + 1) / 2 runs, so kContactsPerWindow indices always fit.
+int run_middles(const MidlineMarks& marks, int begin, int end, const std::uint32_t* index_at,
+                int crossing, std::uint32_t* out, int written) {
   int start = marks.next(begin, end, true);
   while (start < end) {
     const int stop = marks.next(start, end, false);
-    const std::uint32_t key = key_at(start + (stop - 1 - start) / 2);
-    bool listed = false;  // the pixel where both midlines cross is one contact
-    for (int k = 0; k < written; ++k) listed |= keys[k] == key;
-    if (!listed) keys[written++] = key;
+    const int middle = start + (stop - 1 - start) / 2;
+    const std::uint32_t index = index_at[middle];
+    if (middle != crossing || !listed(out, written, index)) out[written++] = index;
     start = marks.next(stop, end, true);
   }
   return written;
@@ -105,30 +103,27 @@ bool quadtree_expand(NodePool& pool, BoundaryList& boundary, std::uint32_t level
 }
 
 int midline_contacts(const BoundaryList& boundary, const QuadWindow& window,
-                     std::uint32_t* out) {
+                     MidlineHits& hits, std::uint32_t* out) {
   const int x_mid = window.x0 + (window.x1 - window.x0) / 2;
   const int y_mid = window.y0 + (window.y1 - window.y0) / 2;
   MidlineMarks on_vertical, on_horizontal;
   on_vertical.clear(window.y0, window.y1);
   on_horizontal.clear(window.x0, window.x1);
+  // The list holds each pixel once, so a marked position names exactly one index.
   for (std::uint32_t k = window.begin; k < window.end; ++k) {
     const BoundaryPixel& p = boundary.pixels[k];
-    if (p.x == x_mid) on_vertical.set(p.y);
-    if (p.y == y_mid) on_horizontal.set(p.x);
+    if (p.x == x_mid) {
+      on_vertical.set(p.y);
+      hits.on_vertical[p.y] = k;
+    }
+    if (p.y == y_mid) {
+      on_horizontal.set(p.x);
+      hits.on_horizontal[p.x] = k;
+    }
   }
-  int written = run_middles(on_vertical, window.y0, window.y1,
-                            [x_mid](int y) { return pixel_key(x_mid, y); }, out, 0);
-  written = run_middles(on_horizontal, window.x0, window.x1,
-                        [y_mid](int x) { return pixel_key(x, y_mid); }, out, written);
-  // Each key names one pixel of the window: replace it by that pixel's index in the list.
-  for (std::uint32_t k = window.begin; k < window.end; ++k) {
-    const BoundaryPixel& p = boundary.pixels[k];
-    if (p.x != x_mid && p.y != y_mid) continue;
-    const std::uint32_t key = pixel_key(p.x, p.y);
-    for (int i = 0; i < written; ++i)
-      if (out[i] == key) out[i] = k;
-  }
-  return written;
+  const int written =
+      run_middles(on_vertical, window.y0, window.y1, hits.on_vertical, y_mid, out, 0);
+  return run_middles(on_horizontal, window.x0, window.x1, hits.on_horizontal, x_mid, out, written);
 }
 
 }  // namespace quadgrasp

@@ -30,12 +30,20 @@ void quadtree_start(NodePool& pool, const BoundaryList& boundary, const PartSumm
 bool quadtree_expand(NodePool& pool, BoundaryList& boundary, std::uint32_t level_begin,
                      std::uint32_t level_end);
 
+// Scratch of midline_contacts(): the list index of the boundary pixel at each position along a
+// window's midlines, so that a crossing's middle pixel is found without a second pass over the
+// window's pixels. Only positions where a pixel was just seen are read: nothing is cleared.
+struct MidlineHits {
+  std::uint32_t on_vertical[kMaxHeight];    // by y
+  std::uint32_t on_horizontal[kMaxWidth];   // by x
+};
+
 // Candidate first contacts of a window: where its vertical midline (x = centre column) and
 // horizontal midline (y = centre row) cross the boundary, one pixel per crossing (the middle
 // of a run of boundary pixels along the midline). Writes their indices into the boundary list
 // to `out`, which must hold kContactsPerWindow (search_limits.hpp): every crossing fits, none
 // is dropped. Returns how many; a pixel on both midlines is listed once.
 int midline_contacts(const BoundaryList& boundary, const QuadWindow& window,
-                     std::uint32_t* out);
+                     MidlineHits& hits, std::uint32_t* out);
 
 }  // namespace quadgrasp

@@ -47,6 +47,7 @@ struct Workspace {
   InteriorBlocks interior_blocks;  // of the boundary image
   BoundaryList boundary;
   NodePool windows;
+  MidlineHits midline_hits;
   // The stored candidates stay in the slots they arrived in; the store orders their indices.
   Candidate candidates[kMaxCandidatesPerLevel];
   CandidateRank candidate_ranks[kMaxCandidatesPerLevel];  // of candidates[i]
