@@ -17,8 +17,7 @@ bool push_window(NodePool& pool, int x0, int y0, int x1, int y1, std::uint32_t b
   return true;
 }
 
-// Positions along one midline, one bit each: the stack of a plan holds two of these (256 bytes
-// at 1024x1024) instead of a list of hits per row and column of the frame capacity.
+// Positions along one midline of any length, one bit each (256 bytes at 1024x1024).
 struct MidlineMarks {
   static constexpr int kWords = ((kMaxWidth > kMaxHeight ? kMaxWidth : kMaxHeight) + 63) / 64;
   std::uint64_t words[kWords];
@@ -42,27 +41,74 @@ struct MidlineMarks {
   }
 };
 
+// Positions along one midline shorter than 64 pixels, as every window's below the first few
+// levels is: one word in a register, bit i for position origin + i, that needs no clearing and
+// whose runs bit arithmetic finds. Bit 63 stays clear, so every run ends inside the word.
+struct ShortMidlineMarks {
+  std::uint64_t bits;
+  int origin;
+
+  void set(int i) { bits |= std::uint64_t(1) << (i - origin); }
+};
+constexpr int kShortMidline = 63;
+
 bool listed(const std::uint32_t* out, int written, std::uint32_t index) {
   for (int k = 0; k < written; ++k)
     if (out[k] == index) return true;
   return false;
 }
 
-// Appends the list index of the middle pixel of each run of adjacent marks in [begin, end), in
-// order, to out[written..); `index_at[i]` is the index of the pixel marked at position i. Only
-// the middle at `crossing`, where the other midline crosses, can be listed already. A midline of
-// n pixels has at most (n + 1) / 2 runs, so kContactsPerWindow indices always fit.
+// Appends the list index of `middle`, the middle of one run, to out[written..) unless it is the
+// crossing of both midlines and already listed (no other middle can be). A midline of n pixels
+// has at most (n + 1) / 2 runs, so kContactsPerWindow indices always fit.
+int append_middle(int middle, const std::uint32_t* index_at, int crossing, std::uint32_t* out,
+                  int written) {
+  const std::uint32_t index = index_at[middle];
+  if (middle != crossing || !listed(out, written, index)) out[written++] = index;
+  return written;
+}
+
+// The middle of each run of adjacent marks in [begin, end), in order; `index_at[i]` is the list
+// index of the pixel marked at position i.
 int run_middles(const MidlineMarks& marks, int begin, int end, const std::uint32_t* index_at,
                 int crossing, std::uint32_t* out, int written) {
   int start = marks.next(begin, end, true);
   while (start < end) {
     const int stop = marks.next(start, end, false);
-    const int middle = start + (stop - 1 - start) / 2;
-    const std::uint32_t index = index_at[middle];
-    if (middle != crossing || !listed(out, written, index)) out[written++] = index;
+    written = append_middle(start + (stop - 1 - start) / 2, index_at, crossing, out, written);
     start = marks.next(stop, end, true);
   }
   return written;
+}
+
+int run_middles(ShortMidlineMarks marks, const std::uint32_t* index_at, int crossing,
+                std::uint32_t* out, int written) {
+  while (marks.bits) {
+    const int start = __builtin_ctzll(marks.bits);
+    const int length = __builtin_ctzll(~(marks.bits >> start));
+    const int middle = marks.origin + start + (length - 1) / 2;
+    written = append_middle(middle, index_at, crossing, out, written);
+    marks.bits &= marks.bits + (std::uint64_t(1) << start);  // the carry clears the run
+  }
+  return written;
+}
+
+// Marks where the window's pixels lie on its midlines, and records their list indices: the list
+// holds each pixel once, so a marked position names exactly one index.
+template <typename Marks>
+void mark_midlines(const BoundaryList& boundary, const QuadWindow& window, int x_mid, int y_mid,
+                   Marks& on_vertical, Marks& on_horizontal, MidlineHits& hits) {
+  for (std::uint32_t k = window.begin; k < window.end; ++k) {
+    const BoundaryPixel& p = boundary.pixels[k];
+    if (p.x == x_mid) {
+      on_vertical.set(p.y);
+      hits.on_vertical[p.y] = k;
+    }
+    if (p.y == y_mid) {
+      on_horizontal.set(p.x);
+      hits.on_horizontal[p.x] = k;
+    }
+  }
 }
 
 }  // namespace
@@ -106,21 +152,16 @@ int midline_contacts(const BoundaryList& boundary, const QuadWindow& window,
                      MidlineHits& hits, std::uint32_t* out) {
   const int x_mid = window.x0 + (window.x1 - window.x0) / 2;
   const int y_mid = window.y0 + (window.y1 - window.y0) / 2;
+  if (window.x1 - window.x0 <= kShortMidline && window.y1 - window.y0 <= kShortMidline) {
+    ShortMidlineMarks on_vertical{0, window.y0}, on_horizontal{0, window.x0};
+    mark_midlines(boundary, window, x_mid, y_mid, on_vertical, on_horizontal, hits);
+    const int written = run_middles(on_vertical, hits.on_vertical, y_mid, out, 0);
+    return run_middles(on_horizontal, hits.on_horizontal, x_mid, out, written);
+  }
   MidlineMarks on_vertical, on_horizontal;
   on_vertical.clear(window.y0, window.y1);
   on_horizontal.clear(window.x0, window.x1);
-  // The list holds each pixel once, so a marked position names exactly one index.
-  for (std::uint32_t k = window.begin; k < window.end; ++k) {
-    const BoundaryPixel& p = boundary.pixels[k];
-    if (p.x == x_mid) {
-      on_vertical.set(p.y);
-      hits.on_vertical[p.y] = k;
-    }
-    if (p.y == y_mid) {
-      on_horizontal.set(p.x);
-      hits.on_horizontal[p.x] = k;
-    }
-  }
+  mark_midlines(boundary, window, x_mid, y_mid, on_vertical, on_horizontal, hits);
   const int written =
       run_middles(on_vertical, window.y0, window.y1, hits.on_vertical, y_mid, out, 0);
   return run_middles(on_horizontal, window.x0, window.x1, hits.on_horizontal, x_mid, out, written);

@@ -62,15 +62,20 @@ TEST_CASE("midline contacts are the crossings' middle pixels, in order, each onc
   static std::uint32_t out[kContactsPerWindow];
   std::uint64_t state = 12345;
   int repeats = 0, windows = 0;
-  // Small windows, as at the deep levels, and windows against the frame capacity's far edges,
-  // where the table's last entries are used. Any pixel set, shuffled as partitioning leaves it.
+  // Small windows, as at the deep levels; sides either side of 64, where the marks change from
+  // one word to many; windows against the frame capacity's far edges, where the table's last
+  // entries are used. Any set of pixels, a full one included, shuffled as partitioning leaves it.
+  const auto side = [&](int trial) {
+    if (trial % 4 == 0) return 1 + int(next_random(state) % 70);
+    if (trial % 4 == 1) return 61 + int(next_random(state) % 6);
+    return 1 + int(next_random(state) % 9);
+  };
   for (int trial = 0; trial < 4000; ++trial) {
-    const int width = 1 + int(next_random(state) % (trial % 4 == 0 ? 70 : 9));
-    const int height = 1 + int(next_random(state) % (trial % 4 == 0 ? 70 : 9));
+    const int width = side(trial), height = side(trial + int(next_random(state) % 2) * 2);
     const bool at_edge = trial % 3 == 0;
     const int x0 = at_edge ? kMaxWidth - width : int(next_random(state) % 200);
     const int y0 = at_edge ? kMaxHeight - height : int(next_random(state) % 200);
-    const int density = 1 + int(next_random(state) % 9);
+    const int density = 1 + int(next_random(state) % 10);  // of 10
     std::vector<BoundaryPixel> pixels;
     for (int y = y0; y < y0 + height; ++y)
       for (int x = x0; x < x0 + width; ++x)
