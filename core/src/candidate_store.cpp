@@ -17,12 +17,13 @@ float cost_step(float cost) {
 }
 
 // Bits of a float (not NaN) that compare as unsigned integers the way the float does: the
-// negatives' order reversed below the positives, and -0 made +0, which compares equal to it.
+// negatives' order reversed below the positives, and -0 made +0, which compares equal to it
+// (adding +0 does only that).
 std::uint32_t ordered_bits(float value) {
+  const float signed_zero_made_positive = value + 0.0f;
   std::uint32_t bits;
-  std::memcpy(&bits, &value, sizeof bits);
-  if (value == 0.0f) bits = 0;
-  return bits & 0x80000000u ? ~bits : bits | 0x80000000u;
+  std::memcpy(&bits, &signed_zero_made_positive, sizeof bits);
+  return bits ^ ((0u - (bits >> 31)) | 0x80000000u);
 }
 
 std::uint64_t pair_of(float high, float low) {
