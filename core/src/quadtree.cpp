@@ -17,7 +17,7 @@ bool push_window(NodePool& pool, int x0, int y0, int x1, int y1, std::uint32_t b
   return true;
 }
 
-// Positions along one midline of any length, one bit each (256 bytes at 1024x1024).
+// Positions along one midline of any length, one bit each (128 bytes at 1024x1024).
 struct MidlineMarks {
   static constexpr int kWords = ((kMaxWidth > kMaxHeight ? kMaxWidth : kMaxHeight) + 63) / 64;
   std::uint64_t words[kWords];
@@ -148,8 +148,8 @@ bool quadtree_expand(NodePool& pool, BoundaryList& boundary, std::uint32_t level
   return true;
 }
 
-int midline_contacts(const BoundaryList& boundary, const QuadWindow& window,
-                     MidlineHits& hits, std::uint32_t* out) {
+int midline_contacts(const BoundaryList& boundary, const QuadWindow& window, MidlineHits& hits,
+                     std::uint32_t* out) {
   const int x_mid = window.x0 + (window.x1 - window.x0) / 2;
   const int y_mid = window.y0 + (window.y1 - window.y0) / 2;
   if (window.x1 - window.x0 <= kShortMidline && window.y1 - window.y0 <= kShortMidline) {

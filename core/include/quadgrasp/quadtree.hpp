@@ -34,8 +34,8 @@ bool quadtree_expand(NodePool& pool, BoundaryList& boundary, std::uint32_t level
 // window's midlines, so that a crossing's middle pixel is found without a second pass over the
 // window's pixels. Only positions where a pixel was just seen are read: nothing is cleared.
 struct MidlineHits {
-  std::uint32_t on_vertical[kMaxHeight];    // by y
-  std::uint32_t on_horizontal[kMaxWidth];   // by x
+  std::uint32_t on_vertical[kMaxHeight];   // by y
+  std::uint32_t on_horizontal[kMaxWidth];  // by x
 };
 
 // Candidate first contacts of a window: where its vertical midline (x = centre column) and
@@ -43,7 +43,7 @@ struct MidlineHits {
 // of a run of boundary pixels along the midline). Writes their indices into the boundary list
 // to `out`, which must hold kContactsPerWindow (search_limits.hpp): every crossing fits, none
 // is dropped. Returns how many; a pixel on both midlines is listed once.
-int midline_contacts(const BoundaryList& boundary, const QuadWindow& window,
-                     MidlineHits& hits, std::uint32_t* out);
+int midline_contacts(const BoundaryList& boundary, const QuadWindow& window, MidlineHits& hits,
+                     std::uint32_t* out);
 
 }  // namespace quadgrasp
