@@ -17,8 +17,7 @@ bool push_window(NodePool& pool, int x0, int y0, int x1, int y1, std::uint32_t b
   return true;
 }
 
-// Positions along one midline, one bit each: the stack of a plan holds two of these (256 bytes
-// at 1024x1024) instead of a list of hits per row and column of the frame capacity.
+// Positions along one midline of any length, one bit each (128 bytes at 1024x1024).
 struct MidlineMarks {
   static constexpr int kWords = ((kMaxWidth > kMaxHeight ? kMaxWidth : kMaxHeight) + 63) / 64;
   std::uint64_t words[kWords];
@@ -42,29 +41,74 @@ struct MidlineMarks {
   }
 };
 
-// Boundary pixel (x, y) as one number, for matching contacts to list indices. The top bit is
-// set: a key never equals a list index (those stay below 2^31), so keys and the indices that
-// replace them can share one array.
-constexpr std::uint32_t kKeyBit = 0x80000000u;
-std::uint32_t pixel_key(int x, int y) { return kKeyBit | std::uint32_t(x) << 16 | std::uint32_t(y); }
-static_assert(kMaxWidth < 32768 && kMaxBoundaryPixels < kKeyBit, "keys and indices must not meet");
+// Positions along one midline shorter than 64 pixels, as every window's below the first few
+// levels is: one word in a register, bit i for position origin + i, that needs no clearing and
+// whose runs bit arithmetic finds. Bit 63 stays clear, so every run ends inside the word.
+struct ShortMidlineMarks {
+  std::uint64_t bits;
+  int origin;
 
-// Appends the key of the middle pixel of each run of adjacent marks in [begin, end), in order,
-// to keys[written..); `key_at` turns a position along the midline into a pixel key. A midline of
-// n pixels has at most (n + 1) / 2 runs, so kContactsPerWindow keys always fit.
-template <typename KeyAt>
-int run_middles(const MidlineMarks& marks, int begin, int end, KeyAt key_at, std::uint32_t* keys,
-                int written) {
+  void set(int i) { bits |= std::uint64_t(1) << (i - origin); }
+};
+constexpr int kShortMidline = 63;
+
+bool listed(const std::uint32_t* out, int written, std::uint32_t index) {
+  for (int k = 0; k < written; ++k)
+    if (out[k] == index) return true;
+  return false;
+}
+
+// Appends the list index of `middle`, the middle of one run, to out[written..) unless it is the
+// crossing of both midlines and already listed (no other middle can be). A midline of n pixels
+// has at most (n + 1) / 2 runs, so kContactsPerWindow indices always fit.
+int append_middle(int middle, const std::uint32_t* index_at, int crossing, std::uint32_t* out,
+                  int written) {
+  const std::uint32_t index = index_at[middle];
+  if (middle != crossing || !listed(out, written, index)) out[written++] = index;
+  return written;
+}
+
+// The middle of each run of adjacent marks in [begin, end), in order; `index_at[i]` is the list
+// index of the pixel marked at position i.
+int run_middles(const MidlineMarks& marks, int begin, int end, const std::uint32_t* index_at,
+                int crossing, std::uint32_t* out, int written) {
   int start = marks.next(begin, end, true);
   while (start < end) {
     const int stop = marks.next(start, end, false);
-    const std::uint32_t key = key_at(start + (stop - 1 - start) / 2);
-    bool listed = false;  // the pixel where both midlines cross is one contact
-    for (int k = 0; k < written; ++k) listed |= keys[k] == key;
-    if (!listed) keys[written++] = key;
+    written = append_middle(start + (stop - 1 - start) / 2, index_at, crossing, out, written);
     start = marks.next(stop, end, true);
   }
   return written;
+}
+
+int run_middles(ShortMidlineMarks marks, const std::uint32_t* index_at, int crossing,
+                std::uint32_t* out, int written) {
+  while (marks.bits) {
+    const int start = __builtin_ctzll(marks.bits);
+    const int length = __builtin_ctzll(~(marks.bits >> start));
+    const int middle = marks.origin + start + (length - 1) / 2;
+    written = append_middle(middle, index_at, crossing, out, written);
+    marks.bits &= marks.bits + (std::uint64_t(1) << start);  // the carry clears the run
+  }
+  return written;
+}
+
+// Marks where the window's pixels lie on its midlines, and records their list indices: the list
+// holds each pixel once, so a marked position names exactly one index.
+template <typename Marks>
+void mark_midlines(const BoundaryList& boundary, const QuadWindow& window, int x_mid, int y_mid,
+                   Marks& on_vertical, Marks& on_horizontal, MidlineHits& hits) {
+  for (std::uint32_t k = window.begin; k < window.end; ++k) {
+    const BoundaryPixel& p = boundary.pixels[k];
+    if (p.x == x_mid) {
+      on_vertical.set(p.y);
+      hits.on_vertical[p.y] = k;
+    }
+    if (p.y == y_mid) {
+      on_horizontal.set(p.x);
+      hits.on_horizontal[p.x] = k;
+    }
+  }
 }
 
 }  // namespace
@@ -104,31 +148,23 @@ bool quadtree_expand(NodePool& pool, BoundaryList& boundary, std::uint32_t level
   return true;
 }
 
-int midline_contacts(const BoundaryList& boundary, const QuadWindow& window,
+int midline_contacts(const BoundaryList& boundary, const QuadWindow& window, MidlineHits& hits,
                      std::uint32_t* out) {
   const int x_mid = window.x0 + (window.x1 - window.x0) / 2;
   const int y_mid = window.y0 + (window.y1 - window.y0) / 2;
+  if (window.x1 - window.x0 <= kShortMidline && window.y1 - window.y0 <= kShortMidline) {
+    ShortMidlineMarks on_vertical{0, window.y0}, on_horizontal{0, window.x0};
+    mark_midlines(boundary, window, x_mid, y_mid, on_vertical, on_horizontal, hits);
+    const int written = run_middles(on_vertical, hits.on_vertical, y_mid, out, 0);
+    return run_middles(on_horizontal, hits.on_horizontal, x_mid, out, written);
+  }
   MidlineMarks on_vertical, on_horizontal;
   on_vertical.clear(window.y0, window.y1);
   on_horizontal.clear(window.x0, window.x1);
-  for (std::uint32_t k = window.begin; k < window.end; ++k) {
-    const BoundaryPixel& p = boundary.pixels[k];
-    if (p.x == x_mid) on_vertical.set(p.y);
-    if (p.y == y_mid) on_horizontal.set(p.x);
-  }
-  int written = run_middles(on_vertical, window.y0, window.y1,
-                            [x_mid](int y) { return pixel_key(x_mid, y); }, out, 0);
-  written = run_middles(on_horizontal, window.x0, window.x1,
-                        [y_mid](int x) { return pixel_key(x, y_mid); }, out, written);
-  // Each key names one pixel of the window: replace it by that pixel's index in the list.
-  for (std::uint32_t k = window.begin; k < window.end; ++k) {
-    const BoundaryPixel& p = boundary.pixels[k];
-    if (p.x != x_mid && p.y != y_mid) continue;
-    const std::uint32_t key = pixel_key(p.x, p.y);
-    for (int i = 0; i < written; ++i)
-      if (out[i] == key) out[i] = k;
-  }
-  return written;
+  mark_midlines(boundary, window, x_mid, y_mid, on_vertical, on_horizontal, hits);
+  const int written =
+      run_middles(on_vertical, window.y0, window.y1, hits.on_vertical, y_mid, out, 0);
+  return run_middles(on_horizontal, window.x0, window.x1, hits.on_horizontal, x_mid, out, written);
 }
 
 }  // namespace quadgrasp
