@@ -31,7 +31,7 @@ QuadgraspFootprint make_footprint() {
   };
   add("part mask", sizeof(Workspace::part_mask_pixels), 0);
   add("boundary image", sizeof(Workspace::boundary_image_pixels), 0);
-  // The run tables live in the boundary image's memory (workspace.hpp).
+  // The run tables live in the boundary image's memory (workspace.hpp): shared kind 1.
   add("background runs", sizeof(quadgrasp::SegmentationBuffers::background), 1);
   add("part runs", sizeof(quadgrasp::SegmentationBuffers::filled), 1);
   add("component areas", sizeof(quadgrasp::SegmentationBuffers::component_area), 1);
@@ -39,10 +39,12 @@ QuadgraspFootprint make_footprint() {
   add("interior blocks", sizeof(Workspace::interior_blocks), 0);
   add("boundary list", sizeof(Workspace::boundary), 0);
   add("node pool", sizeof(Workspace::windows), 0);
-  add("midline hits", sizeof(Workspace::midline_hits), 0);
-  add("candidates", sizeof(Workspace::candidates) + sizeof(Workspace::candidate_ranks) +
-                        sizeof(Workspace::candidate_order),
-      0);
+  // The search's scratch lives in the part bits' memory (workspace.hpp).
+  add("midline hits", sizeof(quadgrasp::SearchScratch::midline_hits), 2);
+  add("candidates", sizeof(quadgrasp::SearchScratch::candidates) +
+                        sizeof(quadgrasp::SearchScratch::candidate_ranks) +
+                        sizeof(quadgrasp::SearchScratch::candidate_order),
+      2);
   return f;
 }
 

@@ -26,13 +26,15 @@ void print_footprints(BenchContext& context) {
   context.out << "\n== Static footprint by frame capacity (KiB; nodes "
               << footprints[0]->node_capacity << ", candidates/level "
               << footprints[0]->candidate_capacity
-              << "; * shares the boundary image's memory)\n";
+              << "; * shares the boundary image's memory, ** the part bits')\n";
   std::vector<std::string> header = {"buffer"};
   for (const auto* f : footprints) header.push_back(capacity_name(*f));
   TextTable table(header);
   for (int m = 0; m < footprints[0]->member_count; ++m) {
     std::vector<std::string> row = {std::string(footprints[0]->member_names[m]) +
-                                    (footprints[0]->member_shared[m] ? " *" : "")};
+                                    (footprints[0]->member_shared[m] == 1   ? " *"
+                                     : footprints[0]->member_shared[m] == 2 ? " **"
+                                                                            : "")};
     for (const auto* f : footprints) {
       row.push_back(kib(f->member_bytes[m]));
       context.csv.add({"memory",

@@ -141,7 +141,7 @@ bool CandidateEvaluation::select(int level, float best_cost) {
   const ImageView mask = workspace_.part_mask();
   int chosen = 0, slid_collisions = 0;
   for (std::uint32_t k = 0; k < count && chosen <= config_.alternatives; ++k) {
-    const Candidate* c = &workspace_.candidates[workspace_.candidate_order[k]];
+    const Candidate* c = &workspace_.search.candidates[workspace_.search.candidate_order[k]];
     // An earlier level did better. Not a break: the order is by 0.01 steps, then width, so a
     // cheaper candidate may still follow.
     if (chosen == 0 && c->cost >= best_cost) continue;

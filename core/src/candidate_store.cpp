@@ -43,31 +43,31 @@ CandidateRank rank_of(const Candidate& c) {
 }
 
 bool store_candidate(Workspace& ws, const Candidate& candidate) {
-  std::uint16_t* order = ws.candidate_order;
+  std::uint16_t* order = ws.search.candidate_order;
   std::uint32_t& count = ws.candidate_count;
-  const ByRank by_rank{ws.candidate_ranks};
+  const ByRank by_rank{ws.search.candidate_ranks};
   const CandidateRank rank = rank_of(candidate);
   if (count < kMaxCandidatesPerLevel) {
-    ws.candidates[count] = candidate;
-    ws.candidate_ranks[count] = rank;
+    ws.search.candidates[count] = candidate;
+    ws.search.candidate_ranks[count] = rank;
     order[count] = static_cast<std::uint16_t>(count);
     ++count;
     std::push_heap(order, order + count, by_rank);
     return true;
   }
-  if (rank < ws.candidate_ranks[order[0]]) {
+  if (rank < ws.search.candidate_ranks[order[0]]) {
     std::pop_heap(order, order + count, by_rank);
     const std::uint16_t slot = order[count - 1];  // the costliest's, now free
-    ws.candidates[slot] = candidate;
-    ws.candidate_ranks[slot] = rank;
+    ws.search.candidates[slot] = candidate;
+    ws.search.candidate_ranks[slot] = rank;
     std::push_heap(order, order + count, by_rank);
   }
   return false;
 }
 
 void sort_candidates(Workspace& ws) {
-  std::sort(ws.candidate_order, ws.candidate_order + ws.candidate_count,
-            ByRank{ws.candidate_ranks});
+  std::sort(ws.search.candidate_order, ws.search.candidate_order + ws.candidate_count,
+            ByRank{ws.search.candidate_ranks});
 }
 
 }  // namespace quadgrasp

@@ -35,7 +35,7 @@ bool evaluate_level(Workspace& ws, std::uint32_t begin, std::uint32_t end,
   std::uint32_t contacts[kContactsPerWindow];
   for (std::uint32_t n = begin; n < end; ++n) {
     const QuadWindow& window = ws.windows.nodes[n];
-    const int count = midline_contacts(ws.boundary, window, ws.midline_hits, contacts);
+    const int count = midline_contacts(ws.boundary, window, ws.search.midline_hits, contacts);
     for (int i = 0; i < count; ++i) {
       // Small windows' midlines meet pixels their parents' already sampled: try each once.
       BoundaryPixel& contact = ws.boundary.pixels[contacts[i]];

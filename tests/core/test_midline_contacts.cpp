@@ -58,7 +58,7 @@ std::uint64_t next_random(std::uint64_t& state) {
 TEST_CASE("midline contacts are the crossings' middle pixels, in order, each once",
           "[core][quadtree]") {
   BoundaryList& list = test::shared_workspace().boundary;
-  MidlineHits& hits = test::shared_workspace().midline_hits;
+  MidlineHits& hits = test::shared_workspace().search.midline_hits;
   static std::uint32_t out[kContactsPerWindow];
   std::uint64_t state = 12345;
   int repeats = 0, windows = 0;

@@ -35,6 +35,15 @@ struct CandidateRank {
 
 static_assert(kMaxCandidatesPerLevel <= 65536, "candidate indices are stored as uint16");
 
+// What the search writes level by level, and nothing reads across plans.
+struct SearchScratch {
+  MidlineHits midline_hits;
+  // The stored candidates stay in the slots they arrived in; the store orders their indices.
+  Candidate candidates[kMaxCandidatesPerLevel];
+  CandidateRank candidate_ranks[kMaxCandidatesPerLevel];  // of candidates[i]
+  std::uint16_t candidate_order[kMaxCandidatesPerLevel];  // indices into candidates
+};
+
 struct Workspace {
   std::uint8_t part_mask_pixels[kMaxPixels];
   // Segmentation's runs are dead once it has written the part mask, and the boundary image is
@@ -43,18 +52,24 @@ struct Workspace {
     std::uint8_t boundary_image_pixels[kMaxPixels];
     SegmentationBuffers segmentation;
   };
-  PartBits part_bits;
+  // The packed part serves the normals while the boundary is encoded, before the search writes
+  // anything: one memory serves both (as they alternate, a hand-over's restore included).
+  union {
+    PartBits part_bits;
+    SearchScratch search;
+  };
   InteriorBlocks interior_blocks;  // of the boundary image
   BoundaryList boundary;
   NodePool windows;
-  MidlineHits midline_hits;
-  // The stored candidates stay in the slots they arrived in; the store orders their indices.
-  Candidate candidates[kMaxCandidatesPerLevel];
-  CandidateRank candidate_ranks[kMaxCandidatesPerLevel];  // of candidates[i]
-  std::uint16_t candidate_order[kMaxCandidatesPerLevel];  // indices into candidates
   std::uint32_t candidate_count;
   int width;
   int height;
+
+  // All zero, as before the union needed a constructor (a candidate has default members); of
+  // the union, the part bits are the member a new workspace holds.
+  Workspace()
+      : part_mask_pixels(), boundary_image_pixels(), part_bits(), interior_blocks(), boundary(),
+        windows(), candidate_count(0), width(0), height(0) {}
 
   // kMaskBackground / kMaskObstacle / kMaskPart of the last plan.
   ImageView part_mask() const { return {part_mask_pixels, width, height, width}; }
