@@ -136,3 +136,45 @@ TEST_CASE("a pad counts every mask pixel in its rectangle, in every byte positio
       }
   CHECK(compared > 600);
 }
+
+TEST_CASE("a pad's hits are all counted, and pass any stop_after exactly when their total does") {
+  // The rows are counted in an order that depends on the pad's direction: every direction, up
+  // and down the frame, must still count each row once.
+  Canvas mask(60, 50);
+  for (int y = 0; y < mask.height; ++y)
+    for (int x = 0; x < mask.width; ++x) mask.at(x, y) = ((x * 3 + y * 7) % 11 < 2) ? 2 : 0;
+  const ImageView view = mask.view();
+  const PlannerConfig config;
+  const float near = config.contact_band_px - kFingerMarginPx;
+  const float far = config.gripper.finger_depth_px + config.gripper.clearance_px + kFingerMarginPx;
+  const float half_width = 0.5f * config.gripper.finger_width_px + kFingerMarginPx;
+  long compared = 0;
+  for (int k = 0; k < 24; ++k) {
+    const float angle = 0.2618f * float(k) + 0.01f;
+    const Point2f outward{std::cos(angle), std::sin(angle)};
+    const Point2f sideways{-outward.y, outward.x};
+    for (const Point2f contact : {Point2f{30.3f, 24.7f}, Point2f{4.2f, 45.9f}}) {
+      const Point2f centre = contact + (0.5f * (near + far)) * outward;
+      int expected = 0;
+      bool undecided = false;
+      for (int py = -30; py < 80; ++py)
+        for (int px = -30; px < 90; ++px) {
+          const Point2f d = Point2f{float(px), float(py)} - centre;
+          const float along = std::fabs(dot(d, outward)) - 0.5f * (far - near);
+          const float across = std::fabs(dot(d, sideways)) - half_width;
+          if (std::fabs(along) < 1e-3f || std::fabs(across) < 1e-3f) undecided = true;
+          if (along <= 0.0f && across <= 0.0f)
+            expected += px < 0 || py < 0 || px >= view.width || py >= view.height ||
+                        mask.at(px, py) != 0;
+        }
+      if (undecided) continue;  // rounding decides there
+      INFO("contact " << contact.x << "," << contact.y << " angle " << angle);
+      REQUIRE(finger_hits(view, contact, outward, {0.0f, 0.0f}, config, 1 << 30) == expected);
+      for (int stop_after = 0; stop_after <= expected; ++stop_after)
+        REQUIRE((finger_hits(view, contact, outward, {0.0f, 0.0f}, config, stop_after) >
+                 stop_after) == (expected > stop_after));
+      ++compared;
+    }
+  }
+  CHECK(compared > 15);
+}
