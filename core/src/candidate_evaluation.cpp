@@ -6,6 +6,7 @@
 #include "candidate_store.hpp"
 #include "quadgrasp/deterministic_math.hpp"
 #include "quadgrasp/finger_collision.hpp"
+#include "quadgrasp/floor_to_int.hpp"
 #include "quadgrasp/grasp_cost.hpp"
 #include "quadgrasp/opposite_contact_search.hpp"
 #include "quadgrasp/orientation_spread.hpp"
@@ -96,9 +97,9 @@ bool CandidateEvaluation::within_bound(Candidate& c) const {
 }
 
 float CandidateEvaluation::spread_at(Point2f contact) const {
-  return local_orientation_spread(workspace_.boundary_image(),
-                                  static_cast<int>(std::lround(contact.x)),
-                                  static_cast<int>(std::lround(contact.y)), curvature_radius_px_);
+  // A contact lies within a pixel of the frame.
+  return local_orientation_spread(workspace_.boundary_image(), round_half_away_of_small(contact.x),
+                                  round_half_away_of_small(contact.y), curvature_radius_px_);
 }
 
 float CandidateEvaluation::worst_cone_angle(const ContactPair& c) const {

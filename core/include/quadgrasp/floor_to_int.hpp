@@ -36,4 +36,14 @@ inline int ceil_to_int(float v) {
   return -floor_to_int(-v);  // negation is exact
 }
 
+// std::lround(v) for |v| < 2^23 (halves away from zero), without its library call: v less its
+// truncation is exact, so the half is judged on the very value.
+inline int round_half_away_of_small(float v) {
+  int truncated = static_cast<int>(v);
+  const float rest = v - static_cast<float>(truncated);
+  if (rest >= 0.5f) ++truncated;
+  else if (rest <= -0.5f) --truncated;
+  return truncated;
+}
+
 }  // namespace quadgrasp
