@@ -52,44 +52,74 @@ std::uint64_t boundary_bytes(std::uint64_t word) {
   return nonzero_bytes(word) & nonzero_bytes(~word);
 }
 
+// The sums of the doubled angles' cos and sin over boundary pixels, added one by one in the
+// order they are visited.
+struct DoubledSums {
+  float sum_cos = 0, sum_sin = 0;
+  std::uint32_t count = 0;
+  void add(std::uint8_t grey) {
+    sum_cos += kDoubled.cos2[grey];
+    sum_sin += kDoubled.sin2[grey];
+    ++count;
+  }
+  // The pixels of `found` (boundary_bytes() lanes) among the eight from `first`, left to right.
+  void add_lanes(const std::uint8_t* first, std::uint64_t found) {
+    for (; found; found &= found - 1) add(first[lowest_lane(found)]);
+  }
+};
+
+std::uint64_t eight_from(const std::uint8_t* first) {
+  std::uint64_t eight;
+  std::memcpy(&eight, first, sizeof eight);
+  return eight;
+}
+
+// Rows of 9 to 16 pixels (the default gripper's is 13) as two words, the second ending at x1
+// with the lanes the first holds masked off: no loop over words, no byte loop.
+void add_two_word_rows(const ImageView& image, int x0, int x1, int y0, int y1,
+                       DoubledSums& sums) {
+  const std::uint64_t unsummed = lanes_from(x0 + 8, x1);
+  for (int y = y0; y <= y1; ++y) {
+    const std::uint8_t* first = image.row(y) + x0;
+    const std::uint8_t* last_eight = image.row(y) + x1 - 7;
+    const std::uint64_t found_first = boundary_bytes(eight_from(first));
+    const std::uint64_t found_last = boundary_bytes(eight_from(last_eight)) & unsummed;
+    sums.add_lanes(first, found_first);
+    sums.add_lanes(last_eight, found_last);
+  }
+}
+
+// Any rows: eight pixels a test, the last few as one more word where words are native.
+void add_rows(const ImageView& image, int x0, int x1, int y0, int y1, DoubledSums& sums) {
+  for (int y = y0; y <= y1; ++y) {
+    const std::uint8_t* row = image.row(y);
+    int x = x0;
+    for (; x + 8 <= x1 + 1; x += 8) sums.add_lanes(row + x, boundary_bytes(eight_from(row + x)));
+    if (kEightByteWordsAreNative && x <= x1 && x1 >= 7) {
+      // The eight pixels ending at x1, less those before x already summed: one test, not a byte
+      // loop.
+      const std::uint8_t* last_eight = row + x1 - 7;
+      sums.add_lanes(last_eight, boundary_bytes(eight_from(last_eight)) & lanes_from(x, x1));
+      continue;
+    }
+    for (; x <= x1; ++x)
+      if (row[x] != 0 && row[x] != 255) sums.add(row[x]);
+  }
+}
+
 }  // namespace
 
 // The window's boundary pixels in row order, left to right, as a byte loop would visit them
 // (the sums, and so the spread, are the same to the bit), eight pixels a test.
 float local_orientation_spread(const ImageView& boundary_image, int cx, int cy, int radius) {
-  float sum_cos = 0, sum_sin = 0;
-  std::uint32_t count = 0;
-  const auto add = [&](std::uint8_t grey) {
-    sum_cos += kDoubled.cos2[grey];
-    sum_sin += kDoubled.sin2[grey];
-    ++count;
-  };
   const int y0 = std::max(cy - radius, 0), y1 = std::min(cy + radius, boundary_image.height - 1);
   const int x0 = std::max(cx - radius, 0), x1 = std::min(cx + radius, boundary_image.width - 1);
-  for (int y = y0; y <= y1; ++y) {
-    const std::uint8_t* row = boundary_image.row(y);
-    int x = x0;
-    for (; x + 8 <= x1 + 1; x += 8) {
-      std::uint64_t eight;
-      std::memcpy(&eight, row + x, sizeof eight);
-      for (std::uint64_t found = boundary_bytes(eight); found; found &= found - 1)
-        add(row[x + lowest_lane(found)]);
-    }
-    if (kEightByteWordsAreNative && x <= x1 && x1 >= 7) {
-      // The eight pixels ending at x1, less those before x already summed: one test, not a byte
-      // loop (a window of 2 * 6 + 1 pixels, the default gripper's, is 8 + 5).
-      const std::uint8_t* last_eight = row + x1 - 7;
-      std::uint64_t eight;
-      std::memcpy(&eight, last_eight, sizeof eight);
-      const std::uint64_t unsummed = lanes_from(x, x1);
-      for (std::uint64_t found = boundary_bytes(eight) & unsummed; found; found &= found - 1)
-        add(last_eight[lowest_lane(found)]);
-      continue;
-    }
-    for (; x <= x1; ++x)
-      if (row[x] != 0 && row[x] != 255) add(row[x]);
-  }
-  return deviation_of_sums(sum_cos, sum_sin, count);
+  DoubledSums sums;
+  if (kEightByteWordsAreNative && x1 - x0 >= 8 && x1 - x0 < 16)
+    add_two_word_rows(boundary_image, x0, x1, y0, y1, sums);
+  else
+    add_rows(boundary_image, x0, x1, y0, y1, sums);
+  return deviation_of_sums(sums.sum_cos, sums.sum_sin, sums.count);
 }
 
 int curvature_radius_px(float finger_width_px) {

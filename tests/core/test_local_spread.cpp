@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "planning_fixture.hpp"
 #include "quadgrasp/orientation_spread.hpp"
@@ -76,4 +77,35 @@ TEST_CASE("the local spread counts a boundary pixel in every byte position and a
       }
     }
   CHECK(compared == 64 * 24 * 3);
+}
+
+TEST_CASE("the local spread sums, to the bit, the window's boundary pixels in row order") {
+  // axial_deviation() sums the same table over a list: the list of the window's boundary pixels
+  // in row order, left to right, must give the very float. Every radius up to the widest, so
+  // rows of one word, of two words (9 to 16 pixels) and of more, clipped at every frame edge.
+  Canvas image(45, 37);
+  std::uint32_t state = 12345;
+  for (std::uint8_t& pixel : image.pixels) {
+    state = state * 1664525u + 1013904223u;
+    const std::uint32_t pick = state >> 24;
+    pixel = pick < 90 ? 0 : pick < 180 ? 255 : std::uint8_t(1 + pick % 254);
+  }
+  const ImageView view = image.view();
+  std::vector<BoundaryPixel> in_order;
+  long compared = 0;
+  for (int radius = 1; radius <= kMaxCurvatureRadius; ++radius)
+    for (int cy = -2; cy <= image.height + 1; cy += 3)
+      for (int cx = -2; cx <= image.width + 1; ++cx) {
+        in_order.clear();
+        for (int y = std::max(cy - radius, 0); y <= std::min(cy + radius, image.height - 1); ++y)
+          for (int x = std::max(cx - radius, 0); x <= std::min(cx + radius, image.width - 1); ++x)
+            if (view.at(x, y) != 0 && view.at(x, y) != 255)
+              in_order.push_back({std::uint16_t(x), std::uint16_t(y), view.at(x, y), false});
+        const float expected = axial_deviation(in_order.data(), std::uint32_t(in_order.size()));
+        const float spread = local_orientation_spread(view, cx, cy, radius);
+        INFO("centre " << cx << "," << cy << " radius " << radius);
+        REQUIRE(std::memcmp(&spread, &expected, sizeof spread) == 0);
+        ++compared;
+      }
+  CHECK(compared > 10000);
 }
