@@ -14,6 +14,7 @@ set(QUADGRASP_CORE_SOURCES
   src/interior_blocks.cpp
   src/quadtree.cpp
   src/orientation_spread.cpp
+  src/spread_cache.cpp
   src/opposite_contact_search.cpp
   src/finger_collision.cpp
   src/grasp_cost.cpp

@@ -44,7 +44,9 @@ CandidateEvaluation::CandidateEvaluation(const PlannerConfig& config, Workspace&
       cone_rad_(friction_cone_rad(config)),
       cone_limit_rad_(cone_rad_ - config.cone_margin_deg * static_cast<float>(kPi / 180.0)),
       opening_limit_px_(grasp_opening_limit_px(config.gripper)),
-      curvature_radius_px_(curvature_radius_px(config.gripper.finger_width_px)) {}
+      curvature_radius_px_(curvature_radius_px(config.gripper.finger_width_px)) {
+  workspace_.spreads.clear();
+}
 
 void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, LevelStats& stats) {
   ++stats.candidates;
@@ -84,7 +86,7 @@ void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, LevelStat
 // curvature (the weights are not negative, and rounding keeps order), so a candidate over the
 // bound without it, or with the first contact's spread alone, is rejected before the spread
 // that could not save it is summed: most first contacts of a part without a grasp end here.
-bool CandidateEvaluation::within_bound(Candidate& c) const {
+bool CandidateEvaluation::within_bound(Candidate& c) {
   const auto cost_with = [&](float curvature) {
     return weighted_cost({curvature, c.parallelism, c.center_distance}, config_.weights);
   };
@@ -96,10 +98,14 @@ bool CandidateEvaluation::within_bound(Candidate& c) const {
   return c.cost <= config_.acceptance_bound;
 }
 
-float CandidateEvaluation::spread_at(Point2f contact) const {
+float CandidateEvaluation::spread_at(Point2f contact) {
   // A contact lies within a pixel of the frame.
-  return local_orientation_spread(workspace_.boundary_image(), round_half_away_of_small(contact.x),
-                                  round_half_away_of_small(contact.y), curvature_radius_px_);
+  const int cx = round_half_away_of_small(contact.x), cy = round_half_away_of_small(contact.y);
+  float spread;
+  if (workspace_.spreads.find(cx, cy, spread)) return spread;
+  spread = local_orientation_spread(workspace_.boundary_image(), cx, cy, curvature_radius_px_);
+  workspace_.spreads.store(cx, cy, spread);
+  return spread;
 }
 
 float CandidateEvaluation::worst_cone_angle(const ContactPair& c) const {

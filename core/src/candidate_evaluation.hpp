@@ -27,8 +27,8 @@ class CandidateEvaluation {
   bool dropped_candidates() const { return dropped_candidates_; }
 
  private:
-  bool within_bound(Candidate& candidate) const;  // sets its curvature and cost when it is
-  float spread_at(Point2f contact) const;
+  bool within_bound(Candidate& candidate);  // sets its curvature and cost when it is
+  float spread_at(Point2f contact);  // remembered in the workspace for the rest of the plan
   float worst_cone_angle(const ContactPair& contacts) const;
   bool tilt_axis(ContactPair& contacts) const;
   bool distinct_from_chosen(const ContactPair& contacts, int chosen) const;

@@ -12,6 +12,7 @@
 #include "quadgrasp/opposite_contact_search.hpp"
 #include "quadgrasp/quadtree.hpp"
 #include "quadgrasp/segmentation.hpp"
+#include "quadgrasp/spread_cache.hpp"
 
 namespace quadgrasp {
 
@@ -38,6 +39,7 @@ struct Workspace {
   NodePool windows;
   Candidate candidates[kMaxCandidatesPerLevel];
   std::uint32_t candidate_count;
+  SpreadCache spreads;  // of the plan's search, cleared as it starts
   int width;
   int height;
 
