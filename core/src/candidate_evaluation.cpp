@@ -129,6 +129,7 @@ bool CandidateEvaluation::tilt_axis(ContactPair& contacts) const {
 }
 
 bool CandidateEvaluation::distinct_from_chosen(const ContactPair& contacts, int chosen) const {
+  if (chosen == 0) return true;  // nothing to be distinct from: no angle to take
   const Point2f centre = 0.5f * (contacts.p1 + contacts.p2);
   const float angle = axis_angle_deg(contacts.axis);
   for (int k = 0; k < chosen; ++k) {
