@@ -3,28 +3,12 @@
 #include <cstring>
 
 #include "byte_lanes.hpp"
+#include "direction_table.hpp"
 #include "quadgrasp/deterministic_math.hpp"
 #include "quadgrasp/segmentation.hpp"
 #include "quadgrasp/surface_normal.hpp"
 
 namespace quadgrasp {
-namespace {
-
-struct DirectionTable {
-  float cos_theta[256];
-  float sin_theta[256];
-  constexpr DirectionTable() : cos_theta(), sin_theta() {
-    for (int g = 1; g <= kOrientationLevels; ++g) {
-      const double centred = (g - 0.5) * kPi / kOrientationLevels - kPi / 2;  // |.| < pi/2
-      cos_theta[g] = static_cast<float>(-constexpr_math::sin(centred));
-      sin_theta[g] = static_cast<float>(constexpr_math::cos(centred));
-    }
-  }
-};
-
-constexpr DirectionTable kDirections{};
-
-}  // namespace
 
 Point2f grey_direction(std::uint8_t grey) {
   return {kDirections.cos_theta[grey], kDirections.sin_theta[grey]};

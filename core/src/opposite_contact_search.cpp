@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "normal_probes.hpp"
 #include "quadgrasp/floor_to_int.hpp"
 #include "quadgrasp/deterministic_math.hpp"
 #include "quadgrasp/search_limits.hpp"
@@ -19,8 +20,13 @@ bool inside(const ImageView& image, int x, int y) {
   return image.contains(x, y) && image.at(x, y) != 0;
 }
 
-bool inside_near(const ImageView& image, Point2f p) {
-  return inside(image, nearest_pixel(p.x), nearest_pixel(p.y));
+// The nearest pixel of coordinate c + probe.along (c a pixel's), and of c - probe.along, as
+// Point2f's sums round them: by the offset where it holds for every pixel.
+int ahead_pixel(int c, const ProbeAxis& probe) {
+  return probe.fixed ? c + probe.ahead : nearest_pixel(float(c) + probe.along);
+}
+int behind_pixel(int c, const ProbeAxis& probe) {
+  return probe.fixed ? c + probe.behind : nearest_pixel(float(c) - probe.along);
 }
 
 bool is_boundary(const ImageView& image, int x, int y) {
@@ -261,11 +267,21 @@ float segment_inside_fraction(const ImageView& image, Point2f p1, Point2f p2) {
 }
 
 bool inward_normal_at(const ImageView& image, int x, int y, Point2f& normal) {
-  const Point2f line = grey_direction(image.at(x, y));
-  for (float reach = 1.5f; reach <= 3.0f; reach += 1.5f) {
-    const bool ahead = inside_near(image, Point2f{float(x), float(y)} + reach * line);
-    const bool behind = inside_near(image, Point2f{float(x), float(y)} - reach * line);
+  const std::uint8_t grey = image.at(x, y);
+  const NormalProbes& probes = kNormalProbes.of[grey];
+  for (int k = 0; k < 2; ++k) {
+    const ProbeAxis& along_x = probes.x[k];
+    const ProbeAxis& along_y = probes.y[k];
+    bool ahead, behind;
+    if (probes.fixed) {  // most codes: no test per coordinate
+      ahead = inside(image, x + along_x.ahead, y + along_y.ahead);
+      behind = inside(image, x + along_x.behind, y + along_y.behind);
+    } else {
+      ahead = inside(image, ahead_pixel(x, along_x), ahead_pixel(y, along_y));
+      behind = inside(image, behind_pixel(x, along_x), behind_pixel(y, along_y));
+    }
     if (ahead != behind) {
+      const Point2f line = grey_direction(grey);
       normal = ahead ? line : -1.0f * line;
       return true;
     }
