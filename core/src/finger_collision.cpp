@@ -88,9 +88,10 @@ int finger_hits(const ImageView& mask, Point2f contact, Point2f outward, Point2f
     narrow_to_slab(along, float(y), x_low, x_high);
     narrow_to_slab(across, float(y), x_low, x_high);
     if (x_low > x_high) continue;
-    // Rounded without std::ceil and std::floor's long sequences on baseline x86-64: a row's
-    // ends are near the contact, well within int's range.
-    const int x0 = ceil_to_int(x_low), x1 = floor_to_int(x_high);
+    // Rounded without std::ceil and std::floor's long sequences on baseline x86-64, nor the
+    // range test: a row's ends lie within the slab whose axis is nearer x (|axis.x| >= 0.7),
+    // a few pixels around the contact, far below 2^23.
+    const int x0 = -floor_of_small(-x_low), x1 = floor_of_small(x_high);
     if (x0 > x1) continue;
     hits += hits_in_row(mask, y, x0, x1);
     if (hits > stop_after) return hits;

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "drawn_parts.hpp"
 #include "quadgrasp/finger_collision.hpp"
@@ -148,10 +149,21 @@ TEST_CASE("a pad's hits are all counted, and pass any stop_after exactly when th
   const float near = config.contact_band_px - kFingerMarginPx;
   const float far = config.gripper.finger_depth_px + config.gripper.clearance_px + kFingerMarginPx;
   const float half_width = 0.5f * config.gripper.finger_width_px + kFingerMarginPx;
-  long compared = 0;
+  // Every 15 degrees, and along the axes exactly and all but exactly (one slab then bounds a
+  // row's ends alone: the other's are vast or absent).
+  std::vector<Point2f> directions;
   for (int k = 0; k < 24; ++k) {
     const float angle = 0.2618f * float(k) + 0.01f;
-    const Point2f outward{std::cos(angle), std::sin(angle)};
+    directions.push_back({std::cos(angle), std::sin(angle)});
+  }
+  for (const float tiny : {0.0f, 1e-30f, -1e-30f, 1e-7f})
+    for (const float sense : {1.0f, -1.0f}) {
+      directions.push_back({sense, tiny});
+      directions.push_back({tiny, sense});
+    }
+  long compared = 0;
+  for (const Point2f outward : directions) {
+    const float angle = std::atan2(outward.y, outward.x);
     const Point2f sideways{-outward.y, outward.x};
     for (const Point2f contact : {Point2f{30.3f, 24.7f}, Point2f{4.2f, 45.9f}}) {
       const Point2f centre = contact + (0.5f * (near + far)) * outward;
@@ -176,5 +188,5 @@ TEST_CASE("a pad's hits are all counted, and pass any stop_after exactly when th
       ++compared;
     }
   }
-  CHECK(compared > 15);
+  CHECK(compared > 25);
 }
