@@ -109,3 +109,71 @@ TEST_CASE("the local spread sums, to the bit, the window's boundary pixels in ro
       }
   CHECK(compared > 10000);
 }
+
+namespace {
+
+// Both spreads over every centre of `step` in the frame (and beyond its edges), every radius
+// up to the widest and one wider: the same float, bit for bit.
+long compare_spreads_over_frame(const PlanResult& result, int step) {
+  const Workspace& ws = shared_workspace();
+  const ImageView encoded = ws.boundary_image();
+  long compared = 0;
+  for (int radius = 1; radius <= kMaxCurvatureRadius + 1; ++radius)
+    for (int cy = -3; cy < encoded.height + 3; cy += step)
+      for (int cx = -3; cx < encoded.width + 3; cx += step) {
+        const float by_bytes = local_orientation_spread(encoded, cx, cy, radius);
+        const float by_bits =
+            local_orientation_spread(ws.boundary_bits, result.part, encoded, cx, cy, radius);
+        INFO("centre " << cx << "," << cy << " radius " << radius);
+        REQUIRE(std::memcmp(&by_bits, &by_bytes, sizeof by_bits) == 0);
+        ++compared;
+      }
+  return compared;
+}
+
+}  // namespace
+
+TEST_CASE("the spread from the boundary bits is the spread from the image's bytes, to the bit") {
+  long compared = 0;
+  for (const char* name : {"hammer-11", "horseshoe-11", "pcd0118"}) {
+    const Canvas image = read_silhouette(name);
+    const PlanResult result = plan_on(image);
+    REQUIRE(shared_workspace().boundary.count > 0);
+    const ImageView encoded = shared_workspace().boundary_image();
+    // Around every boundary pixel, where the planner sums it.
+    for (std::uint32_t i = 0; i < shared_workspace().boundary.count; i += 2) {
+      const BoundaryPixel& p = shared_workspace().boundary.pixels[i];
+      for (int radius : {2, 6, 13, kMaxCurvatureRadius}) {
+        const float by_bytes = local_orientation_spread(encoded, p.x, p.y, radius);
+        const float by_bits = local_orientation_spread(shared_workspace().boundary_bits,
+                                                       result.part, encoded, p.x, p.y, radius);
+        INFO(name << " at " << p.x << "," << p.y << " radius " << radius);
+        REQUIRE(std::memcmp(&by_bits, &by_bytes, sizeof by_bits) == 0);
+        ++compared;
+      }
+    }
+    compared += compare_spreads_over_frame(result, 7);
+  }
+  CHECK(compared > 20000);
+}
+
+TEST_CASE("the spread from the boundary bits holds for a part against every frame edge") {
+  // The part fills the frame but for notches into each edge: its box is the frame, its outline
+  // runs along the frame's first and last rows and columns, and the words at both row ends are
+  // read. An odd width puts the last column mid-word.
+  Canvas image(203, 77, 255);
+  for (int k = 0; k < 30; ++k) {
+    image.at(10 + 6 * k, 0) = 0;
+    image.at(11 + 6 * k, 76) = 0;
+    if (k < 12) image.at(0, 5 + 6 * k) = 0, image.at(202, 3 + 6 * k) = 0;
+  }
+  for (int y = 30; y < 45; ++y)
+    for (int x = 90; x < 120; ++x) image.at(x, y) = 0;  // a hole, for inner boundary too
+  const PlanResult result = plan_on(image);
+  REQUIRE(shared_workspace().boundary.count > 0);
+  REQUIRE(result.part.min_x == 0);
+  REQUIRE(result.part.max_x == 202);
+  REQUIRE(result.part.min_y == 0);
+  REQUIRE(result.part.max_y == 76);
+  CHECK(compare_spreads_over_frame(result, 1) > 200000);
+}
