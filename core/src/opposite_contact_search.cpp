@@ -21,12 +21,13 @@ bool inside(const ImageView& image, int x, int y) {
 }
 
 // The nearest pixel of coordinate c + probe.along (c a pixel's), and of c - probe.along, as
-// Point2f's sums round them: by the offset where it holds for every pixel.
+// Point2f's sums round them: by the offset where it holds for every pixel. Else nearest_pixel()
+// without its range test: the points are within 3 px of the frame.
 int ahead_pixel(int c, const ProbeAxis& probe) {
-  return probe.fixed ? c + probe.ahead : nearest_pixel(float(c) + probe.along);
+  return probe.fixed ? c + probe.ahead : floor_of_small((float(c) + probe.along) + 0.5f);
 }
 int behind_pixel(int c, const ProbeAxis& probe) {
-  return probe.fixed ? c + probe.behind : nearest_pixel(float(c) - probe.along);
+  return probe.fixed ? c + probe.behind : floor_of_small((float(c) - probe.along) + 0.5f);
 }
 
 bool is_boundary(const ImageView& image, int x, int y) {
