@@ -110,7 +110,7 @@ float CandidateEvaluation::spread_at(Point2f contact) {
 }
 
 float CandidateEvaluation::worst_cone_angle(const ContactPair& c) const {
-  return std::max(angle_between(c.axis, c.normal1), angle_between(-1.0f * c.axis, c.normal2));
+  return larger_angle_between(c.axis, c.normal1, -1.0f * c.axis, c.normal2);
 }
 
 // Faces that are not parallel can still be grasped within both friction cones along the
