@@ -41,7 +41,15 @@ inline int bits_set(std::uint64_t word) {
   return static_cast<int>((word * 0x0101010101010101ull) >> 56);
 }
 
+// The index of the lowest set bit of a nonzero word. Where words are 32 bits (the Cortex-M7),
+// __builtin_ctzll is a library call; a 32-bit count is one instruction pair there.
+inline int lowest_set_bit(std::uint64_t word) {
+  if (kEightByteWordsAreNative) return __builtin_ctzll(word);
+  const std::uint32_t low = static_cast<std::uint32_t>(word);
+  return low != 0 ? __builtin_ctz(low) : 32 + __builtin_ctz(static_cast<std::uint32_t>(word >> 32));
+}
+
 // The byte index of the lowest set lane.
-inline int lowest_lane(std::uint64_t high_bits) { return __builtin_ctzll(high_bits) / 8; }
+inline int lowest_lane(std::uint64_t high_bits) { return lowest_set_bit(high_bits) / 8; }
 
 }  // namespace quadgrasp

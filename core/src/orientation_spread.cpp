@@ -142,7 +142,7 @@ float local_orientation_spread(const BoundaryBits& boundary_bits, const PartSumm
                              (first_bit >> 3), sizeof bits);
       const std::uint8_t* row = boundary_image.row(y) + x0;
       for (std::uint64_t found = (bits >> (first_bit & 7)) & in_window; found; found &= found - 1)
-        sums.add(row[__builtin_ctzll(found)]);
+        sums.add(row[lowest_set_bit(found)]);
     }
   }
   return deviation_of_sums(sums.sum_cos, sums.sum_sin, sums.count);
