@@ -75,15 +75,15 @@ int finger_hits(const ImageView& mask, Point2f contact, Point2f outward, Point2f
   const Slab across{sideways, dot(centre, sideways), 0.5f * g.finger_width_px + kFingerMarginPx};
   const float reach = 0.5f * (far - near) * std::fabs(outward.y) +
                       across.half_extent * std::fabs(sideways.y);
-  // Rows are counted from the far end of the swept region, which reaches furthest beyond the
-  // contact and so meets a neighbouring feature most often: a colliding pad passes stop_after
-  // in fewer rows (measured on the hungriest frames). The total, all the callers compare, is
-  // the same in any order.
-  const int top = ceil_to_int(centre.y - reach), bottom = floor_to_int(centre.y + reach);
-  const int first = outward.y < 0.0f ? top : bottom, last = outward.y < 0.0f ? bottom : top;
-  const int next = first <= last ? 1 : -1;
+  // The rows from both ends inwards, alternately (top, bottom, top + 1, ...): a colliding pad
+  // mostly meets a feature at its far end or its contact end, which lie at opposite ends of the
+  // rows, so the count passes stop_after in fewer rows (measured on the 110 frames of 640x480:
+  // top to bottom, or far end first, read more). The total, all the callers compare, is the
+  // same in any order.
   int hits = 0;
-  for (int y = first; y != last + next; y += next) {
+  const int top = ceil_to_int(centre.y - reach), bottom = floor_to_int(centre.y + reach);
+  for (int k = 0; k <= bottom - top; ++k) {
+    const int y = k % 2 ? bottom - k / 2 : top + k / 2;
     float x_low = -3.0e38f, x_high = 3.0e38f;
     narrow_to_slab(along, float(y), x_low, x_high);
     narrow_to_slab(across, float(y), x_low, x_high);

@@ -139,8 +139,8 @@ TEST_CASE("a pad counts every mask pixel in its rectangle, in every byte positio
 }
 
 TEST_CASE("a pad's hits are all counted, and pass any stop_after exactly when their total does") {
-  // The rows are counted in an order that depends on the pad's direction: every direction, up
-  // and down the frame, must still count each row once.
+  // The rows are counted from both ends inwards: every direction, up and down the frame, with
+  // an odd or even number of rows, must still count each row once.
   Canvas mask(60, 50);
   for (int y = 0; y < mask.height; ++y)
     for (int x = 0; x < mask.width; ++x) mask.at(x, y) = ((x * 3 + y * 7) % 11 < 2) ? 2 : 0;
