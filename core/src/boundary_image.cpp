@@ -74,8 +74,7 @@ std::size_t count_boundary(const PartBits& bits, const PartSummary& part, int fi
 }  // namespace
 
 bool encode_boundary(const ImageView& mask, const PartSummary& part, PartBits& bits,
-                     const MutableImageView& out, BoundaryBits& out_bits,
-                     BoundaryList& boundary) {
+                     const MutableImageView& out, BoundaryList& boundary) {
   boundary.count = 0;
   const bool has_part = part.max_x >= part.min_x;
   if (has_part) pack_part_bits(mask, part, bits);
@@ -89,11 +88,8 @@ bool encode_boundary(const ImageView& mask, const PartSummary& part, PartBits& b
     if (!has_part || y < part.min_y || y > part.max_y) continue;
     copy_part(mask.row(y), part.min_x, part.max_x + 1, row);
     if (!fits) continue;  // the part alone, without its outline codes
-    // A window's row read of the bits may reach a word past the box: nothing there.
-    out_bits.words[y][last_word + 1] = 0;
     for (int w = first_word; w <= last_word; ++w) {
       std::uint64_t pending = boundary_bits(bits, y, w);
-      out_bits.words[y][w] = pending;
       while (pending) {
         const int x = (w << 6) - PartBits::kPadBits + __builtin_ctzll(pending);
         pending &= pending - 1;

@@ -103,8 +103,7 @@ float CandidateEvaluation::spread_at(Point2f contact) {
   const int cx = round_half_away_of_small(contact.x), cy = round_half_away_of_small(contact.y);
   float spread;
   if (workspace_.spreads.find(cx, cy, spread)) return spread;
-  spread = local_orientation_spread(workspace_.boundary_bits, result_.part,
-                                    workspace_.boundary_image(), cx, cy, curvature_radius_px_);
+  spread = local_orientation_spread(workspace_.boundary_image(), cx, cy, curvature_radius_px_);
   workspace_.spreads.store(cx, cy, spread);
   return spread;
 }

@@ -122,32 +122,6 @@ float local_orientation_spread(const ImageView& boundary_image, int cx, int cy, 
   return deviation_of_sums(sums.sum_cos, sums.sum_sin, sums.count);
 }
 
-float local_orientation_spread(const BoundaryBits& boundary_bits, const PartSummary& part,
-                               const ImageView& boundary_image, int cx, int cy, int radius) {
-  // A row's bits from x0 to x1 in one unaligned 8-byte read: up to 7 bits before x0, so rows
-  // up to 57 pixels, which the widest window is within.
-  static_assert(2 * kMaxCurvatureRadius + 1 <= 57, "a window's row is one read");
-  if (radius > kMaxCurvatureRadius) return local_orientation_spread(boundary_image, cx, cy, radius);
-  // Within the part's box, itself within the frame: the rows and words encoded, and outside it
-  // no boundary pixel to sum.
-  const int y0 = std::max(cy - radius, part.min_y), y1 = std::min(cy + radius, part.max_y);
-  const int x0 = std::max(cx - radius, part.min_x), x1 = std::min(cx + radius, part.max_x);
-  DoubledSums sums;
-  if (x0 <= x1) {
-    const int first_bit = x0 + BoundaryBits::kPadBits;
-    const std::uint64_t in_window = (std::uint64_t(2) << (x1 - x0)) - 1;
-    for (int y = y0; y <= y1; ++y) {
-      std::uint64_t bits;
-      std::memcpy(&bits, reinterpret_cast<const unsigned char*>(boundary_bits.words[y]) +
-                             (first_bit >> 3), sizeof bits);
-      const std::uint8_t* row = boundary_image.row(y) + x0;
-      for (std::uint64_t found = (bits >> (first_bit & 7)) & in_window; found; found &= found - 1)
-        sums.add(row[lowest_set_bit(found)]);
-    }
-  }
-  return deviation_of_sums(sums.sum_cos, sums.sum_sin, sums.count);
-}
-
 int curvature_radius_px(float finger_width_px) {
   const int quarter = static_cast<int>(0.25f * finger_width_px + 0.5f);
   return std::min(std::max(quarter, 2), kMaxCurvatureRadius);

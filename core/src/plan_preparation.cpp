@@ -32,8 +32,7 @@ Status prepare_part(const ImageView& image, const PlannerConfig& config, Workspa
   if (observer) observer->phase_done(PlanPhase::Segmentation, 0);
   const bool boundary_fits =
       encode_boundary(workspace.part_mask(), result.part, workspace.part_bits,
-                      workspace.boundary_image_for_writing(), workspace.boundary_bits,
-                      workspace.boundary);
+                      workspace.boundary_image_for_writing(), workspace.boundary);
   if (!boundary_fits && result.status == Status::Ok) result.status = Status::BoundaryFull;
   clear_interior_blocks(image.height, workspace.interior_blocks);
   result.part.boundary_px = workspace.boundary.count;

@@ -33,22 +33,11 @@ float grey_orientation(std::uint8_t grey);
 // The unit vector (cos theta, sin theta) of that orientation, from a compile-time table.
 Point2f grey_direction(std::uint8_t grey);
 
-// The boundary pixels one bit per pixel, laid out as PartBits (pixel x of row y is bit
-// (x + kPadBits) % 64 of words[y][(x + kPadBits) / 64]), so that a window's row of them is one
-// read. Only the rows and words of the part's bounding box are written: no boundary pixel lies
-// outside it.
-struct BoundaryBits {
-  static constexpr int kPadBits = PartBits::kPadBits;
-  std::uint64_t words[kMaxHeight][PartBits::kWordsPerRow];
-};
-
 // A part pixel is on the boundary when one of its 4-neighbours is not part (or off-frame).
-// Writes `boundary_image` from `part_mask` (segmentation.hpp values), and `boundary_bits`,
-// and lists the boundary; `bits` is scratch for the normals (surface_normal.hpp). False when
-// the boundary has more than kMaxBoundaryPixels pixels: the list is then left empty, the image
-// holds the part alone and `boundary_bits` is not written.
+// Writes `boundary_image` from `part_mask` (segmentation.hpp values) and lists the boundary;
+// `bits` is scratch for the normals (surface_normal.hpp). False when the boundary has more than
+// kMaxBoundaryPixels pixels: the list is then left empty and the image holds the part alone.
 bool encode_boundary(const ImageView& part_mask, const PartSummary& part, PartBits& bits,
-                     const MutableImageView& boundary_image, BoundaryBits& boundary_bits,
-                     BoundaryList& boundary);
+                     const MutableImageView& boundary_image, BoundaryList& boundary);
 
 }  // namespace quadgrasp

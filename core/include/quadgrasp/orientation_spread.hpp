@@ -18,12 +18,6 @@ float axial_deviation(const BoundaryPixel* pixels, std::uint32_t count);
 // off the frame are skipped.
 float local_orientation_spread(const ImageView& boundary_image, int cx, int cy, int radius);
 
-// The same spread, to the bit, finding each row's boundary pixels in one read of
-// `boundary_bits` instead of testing the image's bytes; `part` is the summary the bits were
-// encoded with (boundary_image.hpp), whose box holds every boundary pixel.
-float local_orientation_spread(const BoundaryBits& boundary_bits, const PartSummary& part,
-                               const ImageView& boundary_image, int cx, int cy, int radius);
-
 // The half side of that square for a gripper: a quarter of the finger width (wider squares
 // reach round the corners next to a face; docs/algorithm.md has the measurement), at least
 // 2 px and at most kMaxCurvatureRadius, which bounds its cost.

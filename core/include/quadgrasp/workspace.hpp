@@ -34,7 +34,6 @@ struct Workspace {
     SegmentationBuffers segmentation;
   };
   PartBits part_bits;
-  BoundaryBits boundary_bits;  // of the boundary image, for the orientation spread
   InteriorBlocks interior_blocks;  // of the boundary image
   BoundaryList boundary;
   NodePool windows;
