@@ -3,6 +3,8 @@
 // symbol, so units of different capacities never meet at link time.
 #include "footprint.h"
 
+#include <cstdlib>
+
 #include "quadgrasp/plan_result.hpp"
 #include "quadgrasp/workspace.hpp"
 
@@ -25,6 +27,7 @@ QuadgraspFootprint make_footprint() {
   f.workspace_bytes = sizeof(Workspace);
   f.plan_result_bytes = sizeof(quadgrasp::PlanResult);
   const auto add = [&f](const char* name, size_t bytes, int shared) {
+    if (f.member_count == QUADGRASP_FOOTPRINT_MEMBERS) std::abort();  // raise it in footprint.h
     f.member_names[f.member_count] = name;
     f.member_shared[f.member_count] = shared;
     f.member_bytes[f.member_count++] = bytes;
@@ -45,6 +48,7 @@ QuadgraspFootprint make_footprint() {
                         sizeof(quadgrasp::SearchScratch::candidate_ranks) +
                         sizeof(quadgrasp::SearchScratch::candidate_order),
       2);
+  add("spread cache", sizeof(quadgrasp::SearchScratch::spreads), 2);
   return f;
 }
 

@@ -9,7 +9,7 @@
 extern "C" {
 #endif
 
-#define QUADGRASP_FOOTPRINT_MEMBERS 11
+#define QUADGRASP_FOOTPRINT_MEMBERS 16
 
 struct QuadgraspFootprint {
   int max_width;
@@ -22,7 +22,8 @@ struct QuadgraspFootprint {
   size_t plan_result_bytes;  // sizeof(PlanResult)
   const char* member_names[QUADGRASP_FOOTPRINT_MEMBERS];
   size_t member_bytes[QUADGRASP_FOOTPRINT_MEMBERS];
-  // Non-zero for a buffer that shares its memory with another (a union in the Workspace).
+  // For a buffer that shares its memory with another (a union in the Workspace): 1 with the
+  // boundary image, 2 with the part bits; 0 for one of its own.
   int member_shared[QUADGRASP_FOOTPRINT_MEMBERS];
   int member_count;
 };

@@ -6,6 +6,7 @@
 #include "candidate_store.hpp"
 #include "quadgrasp/deterministic_math.hpp"
 #include "quadgrasp/finger_collision.hpp"
+#include "quadgrasp/floor_to_int.hpp"
 #include "quadgrasp/grasp_cost.hpp"
 #include "quadgrasp/opposite_contact_search.hpp"
 #include "quadgrasp/orientation_spread.hpp"
@@ -43,7 +44,9 @@ CandidateEvaluation::CandidateEvaluation(const PlannerConfig& config, Workspace&
       cone_rad_(friction_cone_rad(config)),
       cone_limit_rad_(cone_rad_ - config.cone_margin_deg * static_cast<float>(kPi / 180.0)),
       opening_limit_px_(grasp_opening_limit_px(config.gripper)),
-      curvature_radius_px_(curvature_radius_px(config.gripper.finger_width_px)) {}
+      curvature_radius_px_(curvature_radius_px(config.gripper.finger_width_px)) {
+  workspace_.search.spreads.clear();
+}
 
 void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, LevelStats& stats) {
   ++stats.candidates;
@@ -82,7 +85,7 @@ void CandidateEvaluation::evaluate(const BoundaryPixel& first_contact, LevelStat
 // curvature (the weights are not negative, and rounding keeps order), so a candidate over the
 // bound without it, or with the first contact's spread alone, is rejected before the spread
 // that could not save it is summed: most first contacts of a part without a grasp end here.
-bool CandidateEvaluation::within_bound(Candidate& c) const {
+bool CandidateEvaluation::within_bound(Candidate& c) {
   const auto cost_with = [&](float curvature) {
     return weighted_cost({curvature, c.parallelism, c.center_distance}, config_.weights);
   };
@@ -94,14 +97,18 @@ bool CandidateEvaluation::within_bound(Candidate& c) const {
   return c.cost <= config_.acceptance_bound;
 }
 
-float CandidateEvaluation::spread_at(Point2f contact) const {
-  return local_orientation_spread(workspace_.boundary_image(),
-                                  static_cast<int>(std::lround(contact.x)),
-                                  static_cast<int>(std::lround(contact.y)), curvature_radius_px_);
+float CandidateEvaluation::spread_at(Point2f contact) {
+  // A contact lies within a pixel of the frame.
+  const int cx = round_half_away_of_small(contact.x), cy = round_half_away_of_small(contact.y);
+  float spread;
+  if (workspace_.search.spreads.find(cx, cy, spread)) return spread;
+  spread = local_orientation_spread(workspace_.boundary_image(), cx, cy, curvature_radius_px_);
+  workspace_.search.spreads.store(cx, cy, spread);
+  return spread;
 }
 
 float CandidateEvaluation::worst_cone_angle(const ContactPair& c) const {
-  return std::max(angle_between(c.axis, c.normal1), angle_between(-1.0f * c.axis, c.normal2));
+  return larger_angle_between(c.axis, c.normal1, -1.0f * c.axis, c.normal2);
 }
 
 // Faces that are not parallel can still be grasped within both friction cones along the
@@ -121,6 +128,7 @@ bool CandidateEvaluation::tilt_axis(ContactPair& contacts) const {
 }
 
 bool CandidateEvaluation::distinct_from_chosen(const ContactPair& contacts, int chosen) const {
+  if (chosen == 0) return true;  // nothing to be distinct from: no angle to take
   const Point2f centre = 0.5f * (contacts.p1 + contacts.p2);
   const float angle = axis_angle_deg(contacts.axis);
   for (int k = 0; k < chosen; ++k) {

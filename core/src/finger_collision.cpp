@@ -75,15 +75,23 @@ int finger_hits(const ImageView& mask, Point2f contact, Point2f outward, Point2f
   const Slab across{sideways, dot(centre, sideways), 0.5f * g.finger_width_px + kFingerMarginPx};
   const float reach = 0.5f * (far - near) * std::fabs(outward.y) +
                       across.half_extent * std::fabs(sideways.y);
+  // The rows from both ends inwards, alternately (top, bottom, top + 1, ...): a colliding pad
+  // mostly meets a feature at its far end or its contact end, which lie at opposite ends of the
+  // rows, so the count passes stop_after in fewer rows (measured on the 110 frames of 640x480:
+  // top to bottom, or far end first, read more). The total, all the callers compare, is the
+  // same in any order.
   int hits = 0;
-  for (int y = ceil_to_int(centre.y - reach); y <= floor_to_int(centre.y + reach); ++y) {
+  const int top = ceil_to_int(centre.y - reach), bottom = floor_to_int(centre.y + reach);
+  for (int k = 0; k <= bottom - top; ++k) {
+    const int y = k % 2 ? bottom - k / 2 : top + k / 2;
     float x_low = -3.0e38f, x_high = 3.0e38f;
     narrow_to_slab(along, float(y), x_low, x_high);
     narrow_to_slab(across, float(y), x_low, x_high);
     if (x_low > x_high) continue;
-    // Rounded without std::ceil and std::floor's long sequences on baseline x86-64: a row's
-    // ends are near the contact, well within int's range.
-    const int x0 = ceil_to_int(x_low), x1 = floor_to_int(x_high);
+    // Rounded without std::ceil and std::floor's long sequences on baseline x86-64, nor the
+    // range test: a row's ends lie within the slab whose axis is nearer x (|axis.x| >= 0.7),
+    // a few pixels around the contact, far below 2^23.
+    const int x0 = -floor_of_small(-x_low), x1 = floor_of_small(x_high);
     if (x0 > x1) continue;
     hits += hits_in_row(mask, y, x0, x1);
     if (hits > stop_after) return hits;

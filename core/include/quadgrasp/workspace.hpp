@@ -12,6 +12,7 @@
 #include "quadgrasp/opposite_contact_search.hpp"
 #include "quadgrasp/quadtree.hpp"
 #include "quadgrasp/segmentation.hpp"
+#include "quadgrasp/spread_cache.hpp"
 
 namespace quadgrasp {
 
@@ -42,6 +43,7 @@ struct SearchScratch {
   Candidate candidates[kMaxCandidatesPerLevel];
   CandidateRank candidate_ranks[kMaxCandidatesPerLevel];  // of candidates[i]
   std::uint16_t candidate_order[kMaxCandidatesPerLevel];  // indices into candidates
+  SpreadCache spreads;  // cleared as each search starts
 };
 
 struct Workspace {
