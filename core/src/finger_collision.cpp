@@ -46,17 +46,23 @@ int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
   if (x1 >= mask.width) hits += x1 - mask.width + 1, x1 = mask.width - 1;
   const std::uint8_t* row = mask.row(y);
   int x = x0;
+  if (kEightByteWordsAreNative && x1 >= 7) {
+    // Whole words while more than eight pixels are left, then the eight pixels ending at x1,
+    // less those before x already counted: no loop for a row of eight pixels or fewer (most of
+    // a pad's rows), and none the compiler unrolls or vectorises for pads' few words.
+    for (; x1 - x >= 8; x += 8) {
+      std::uint64_t eight;
+      std::memcpy(&eight, row + x, sizeof eight);
+      hits += lanes_set(nonzero_bytes(eight));
+    }
+    std::uint64_t eight;
+    std::memcpy(&eight, row + x1 - 7, sizeof eight);
+    return hits + lanes_set(nonzero_bytes(eight) & lanes_from(x, x1));
+  }
   for (; x + 8 <= x1 + 1; x += 8) {
     std::uint64_t eight;
     std::memcpy(&eight, row + x, sizeof eight);
     hits += lanes_set(nonzero_bytes(eight));
-  }
-  if (kEightByteWordsAreNative && x <= x1 && x1 >= 7) {
-    // The eight pixels ending at x1, less those before x already counted (a pad's rows are
-    // mostly shorter than eight pixels).
-    std::uint64_t eight;
-    std::memcpy(&eight, row + x1 - 7, sizeof eight);
-    return hits + lanes_set(nonzero_bytes(eight) & lanes_from(x, x1));
   }
   for (; x <= x1; ++x) hits += row[x] != kMaskBackground;
   return hits;
