@@ -88,20 +88,22 @@ int finger_hits(const ImageView& mask, Point2f contact, Point2f outward, Point2f
   // same in any order.
   int hits = 0;
   const int top = ceil_to_int(centre.y - reach), bottom = floor_to_int(centre.y + reach);
-  for (int k = 0; k <= bottom - top; ++k) {
-    const int y = k % 2 ? bottom - k / 2 : top + k / 2;
+  // The hits of row y; true once they take the count past stop_after.
+  const auto count_row = [&](int y) {
     float x_low = -3.0e38f, x_high = 3.0e38f;
     narrow_to_slab(along, float(y), x_low, x_high);
     narrow_to_slab(across, float(y), x_low, x_high);
-    if (x_low > x_high) continue;
+    if (x_low > x_high) return false;
     // Rounded without std::ceil and std::floor's long sequences on baseline x86-64, nor the
     // range test: a row's ends lie within the slab whose axis is nearer x (|axis.x| >= 0.7),
     // a few pixels around the contact, far below 2^23.
     const int x0 = -floor_of_small(-x_low), x1 = floor_of_small(x_high);
-    if (x0 > x1) continue;
+    if (x0 > x1) return false;
     hits += hits_in_row(mask, y, x0, x1);
-    if (hits > stop_after) return hits;
-  }
+    return hits > stop_after;
+  };
+  for (int upper = top, lower = bottom; upper <= lower; ++upper, --lower)
+    if (count_row(upper) || (upper < lower && count_row(lower))) return hits;
   return hits;
 }
 
