@@ -18,23 +18,32 @@ struct Slab {
   float half_extent;
 };
 
+// A slab's ends on each row, (rest - h) / axis.x and (rest + h) / axis.x, low and high in an
+// order the signs of axis.x and h settle once per pad instead of by a compare on every row
+// (rest - h is rest + (-h) to the bit, and ties are the same float either way).
+struct SlabRows {
+  float axis_x, axis_y, centre, half_extent;
+  float to_low, to_high;  // the low end is (rest + to_low) / axis_x
+};
+
+SlabRows rows_of(const Slab& slab) {
+  const float h = slab.half_extent;
+  const bool in_order = (slab.axis.x > 0.0f) == (h >= 0.0f);
+  return {slab.axis.x, slab.axis.y, slab.centre, h, in_order ? -h : h, in_order ? h : -h};
+}
+
 // The x range (inclusive, may be empty) where a slab holds on row y.
-void narrow_to_slab(const Slab& slab, float y, float& x_low, float& x_high) {
-  const float rest = slab.centre - y * slab.axis.y;  // the slab for x * axis.x
-  if (slab.axis.x == 0.0f) {
+void narrow_to_slab(const SlabRows& slab, float y, float& x_low, float& x_high) {
+  const float rest = slab.centre - y * slab.axis_y;  // the slab for x * axis.x
+  if (slab.axis_x == 0.0f) {
     if (std::fabs(rest) > slab.half_extent) x_low = 1.0f, x_high = 0.0f;
     return;
   }
-  float a = (rest - slab.half_extent) / slab.axis.x;
-  float b = (rest + slab.half_extent) / slab.axis.x;
-  if (a > b) {
-    const float swap = a;
-    a = b;
-    b = swap;
-  }
+  const float low = (rest + slab.to_low) / slab.axis_x;
+  const float high = (rest + slab.to_high) / slab.axis_x;
   // Not fmax/fmin: without -ffast-math they are library calls, and nothing here is NaN.
-  if (a > x_low) x_low = a;
-  if (b < x_high) x_high = b;
+  if (low > x_low) x_low = low;
+  if (high < x_high) x_high = high;
 }
 
 static_assert(kMaskBackground == 0, "a finger hits every mask byte that is not 0");
@@ -86,13 +95,14 @@ int finger_hits(const ImageView& mask, Point2f contact, Point2f outward, Point2f
   // rows, so the count passes stop_after in fewer rows (measured on the 110 frames of 640x480:
   // top to bottom, or far end first, read more). The total, all the callers compare, is the
   // same in any order.
+  const SlabRows along_rows = rows_of(along), across_rows = rows_of(across);
   int hits = 0;
   const int top = ceil_to_int(centre.y - reach), bottom = floor_to_int(centre.y + reach);
   // The hits of row y; true once they take the count past stop_after.
   const auto count_row = [&](int y) {
     float x_low = -3.0e38f, x_high = 3.0e38f;
-    narrow_to_slab(along, float(y), x_low, x_high);
-    narrow_to_slab(across, float(y), x_low, x_high);
+    narrow_to_slab(along_rows, float(y), x_low, x_high);
+    narrow_to_slab(across_rows, float(y), x_low, x_high);
     if (x_low > x_high) return false;
     // Rounded without std::ceil and std::floor's long sequences on baseline x86-64, nor the
     // range test: a row's ends lie within the slab whose axis is nearer x (|axis.x| >= 0.7),
