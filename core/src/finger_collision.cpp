@@ -112,8 +112,9 @@ int finger_hits(const ImageView& mask, Point2f contact, Point2f outward, Point2f
     hits += hits_in_row(mask, y, x0, x1);
     return hits > stop_after;
   };
-  for (int upper = top, lower = bottom; upper <= lower; ++upper, --lower)
-    if (count_row(upper) || (upper < lower && count_row(lower))) return hits;
+  bool from_top = true;
+  for (int upper = top, lower = bottom; upper <= lower; from_top = !from_top)
+    if (count_row(from_top ? upper++ : lower--)) return hits;
   return hits;
 }
 
