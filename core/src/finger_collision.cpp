@@ -132,14 +132,37 @@ bool fingers_collide(const ImageView& mask, const ContactPair& c, const PlannerC
          finger_hits(mask, c.p2, c.axis, shift, config, allowed) > allowed;
 }
 
+namespace {
+
+// fingers_collide, the pad at p2 checked first when `p2_first`, which is left saying which pad
+// collided: a pad slid by a pixel mostly collides where it collided before, and checking it
+// first skips the other pad's whole count when that one is free. Either order gives the same
+// answer.
+bool slid_fingers_collide(const ImageView& mask, const ContactPair& c,
+                          const PlannerConfig& config, float offset_px, bool& p2_first) {
+  const int allowed = allowed_finger_hits(config);
+  const Point2f shift = offset_px * Point2f{-c.axis.y, c.axis.x};
+  const auto collides = [&](bool p2) {
+    return p2 ? finger_hits(mask, c.p2, c.axis, shift, config, allowed) > allowed
+              : finger_hits(mask, c.p1, -1.0f * c.axis, shift, config, allowed) > allowed;
+  };
+  if (collides(p2_first)) return true;
+  if (!collides(!p2_first)) return false;
+  p2_first = !p2_first;
+  return true;
+}
+
+}  // namespace
+
 bool free_finger_offset(const ImageView& mask, const ContactPair& c, const PlannerConfig& config,
                         bool slide, float& offset_px) {
   const float reach =
       slide && config.off_centre_fingers ? max_finger_offset_px(config.gripper) : 0.0f;
   const int widest = static_cast<int>(std::fmax(std::floor(reach), 0.0f));
+  bool p2_first = false;
   for (int step = 0; step <= 2 * widest; ++step) {
     const float offset = static_cast<float>(step % 2 ? (step + 1) / 2 : -(step / 2));
-    if (!fingers_collide(mask, c, config, offset)) {
+    if (!slid_fingers_collide(mask, c, config, offset, p2_first)) {
       offset_px = offset;
       return true;
     }

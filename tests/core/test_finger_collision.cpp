@@ -224,3 +224,54 @@ TEST_CASE("a pad's rows of every length count each pixel once, whole words and t
   }
   CHECK(compared > 5000);
 }
+
+TEST_CASE("sliding finds the first free offset whichever pad it checks first") {
+  // free_finger_offset checks first the pad that collided at the previous offset: its answer
+  // must stay the first offset, nearest first, at which fingers_collide finds both pads free.
+  Canvas canvas(400, 300);
+  canvas.fill_circle(200.0f, 150.0f, 60.0f);
+  for (int tooth = 0; tooth < 24; ++tooth) {
+    const float a = static_cast<float>(tooth) * 0.2618f;
+    canvas.fill_rectangle(200.0f + 75.0f * std::cos(a), 150.0f + 75.0f * std::sin(a), 30.0f,
+                          5.0f, a * 57.29578f);
+  }
+  for (int i = 0; i < 40; ++i)
+    canvas.fill_circle(20.0f + 9.3f * i, 20.0f + 6.1f * (i % 7), 2.5f + float(i % 3));
+  const PlannerConfig config;
+  const int allowed = allowed_finger_hits(config);
+  const int widest = int(std::floor(max_finger_offset_px(config.gripper)));
+  std::uint32_t state = 777u;
+  const auto next = [&state] {
+    state ^= state << 13, state ^= state >> 17, state ^= state << 5;
+    return static_cast<float>(state % 100000u) / 100000.0f;
+  };
+  int freed_after_p2_collided = 0;
+  for (int trial = 0; trial < 10000; ++trial) {
+    const float angle = 6.2831853f * next();
+    ContactPair c = horizontal_pair(0.0f, 1.0f, 0.0f);
+    c.axis = {std::cos(angle), std::sin(angle)};
+    c.p1 = {30.0f + 340.0f * next(), 30.0f + 240.0f * next()};
+    c.width = 10.0f + 90.0f * next();
+    c.p2 = c.p1 + c.width * c.axis;
+    bool expected_free = false, p2_collided = false;
+    float expected = 0.0f;
+    for (int step = 0; step <= 2 * widest && !expected_free; ++step) {
+      const float offset = float(step % 2 ? (step + 1) / 2 : -(step / 2));
+      if (!fingers_collide(canvas.view(), c, config, offset)) {
+        expected_free = true;
+        expected = offset;
+      } else {
+        const Point2f shift = offset * Point2f{-c.axis.y, c.axis.x};
+        p2_collided |=
+            finger_hits(canvas.view(), c.p2, c.axis, shift, config, allowed) > allowed;
+      }
+    }
+    float offset = 99.0f;
+    INFO("trial " << trial);
+    REQUIRE(free_finger_offset(canvas.view(), c, config, true, offset) == expected_free);
+    if (expected_free) REQUIRE(offset == expected);
+    freed_after_p2_collided += expected_free && p2_collided;
+  }
+  // Pads freed after p2 had collided, so the order with p2 first was taken.
+  CHECK(freed_after_p2_collided > 20);
+}
