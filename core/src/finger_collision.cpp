@@ -32,7 +32,20 @@ SlabRows rows_of(const Slab& slab) {
   return {slab.axis.x, slab.axis.y, slab.centre, h, in_order ? -h : h, in_order ? h : -h};
 }
 
-// The x range (inclusive, may be empty) where a slab holds on row y.
+// The x range (inclusive, empty when x_low > x_high) where a slab holds on row y, the whole row
+// if the slab is along y.
+void span_of_slab(const SlabRows& slab, float y, float& x_low, float& x_high) {
+  const float rest = slab.centre - y * slab.axis_y;  // the slab for x * axis.x
+  if (slab.axis_x == 0.0f) {
+    const bool holds = std::fabs(rest) <= slab.half_extent;
+    x_low = holds ? -3.0e38f : 1.0f, x_high = holds ? 3.0e38f : 0.0f;
+    return;
+  }
+  x_low = (rest + slab.to_low) / slab.axis_x;
+  x_high = (rest + slab.to_high) / slab.axis_x;
+}
+
+// That range narrowed to where a slab holds on row y as well.
 void narrow_to_slab(const SlabRows& slab, float y, float& x_low, float& x_high) {
   const float rest = slab.centre - y * slab.axis_y;  // the slab for x * axis.x
   if (slab.axis_x == 0.0f) {
@@ -100,8 +113,10 @@ int finger_hits(const ImageView& mask, Point2f contact, Point2f outward, Point2f
   const int top = ceil_to_int(centre.y - reach), bottom = floor_to_int(centre.y + reach);
   // The hits of row y; true once they take the count past stop_after.
   const auto count_row = [&](int y) {
-    float x_low = -3.0e38f, x_high = 3.0e38f;
-    narrow_to_slab(along_rows, float(y), x_low, x_high);
+    // Started from the along slab's own ends, not from +-3e38: one of the two slabs has
+    // |axis.x| >= 0.7 and so moderate ends, and the narrower ends win either way.
+    float x_low, x_high;
+    span_of_slab(along_rows, float(y), x_low, x_high);
     narrow_to_slab(across_rows, float(y), x_low, x_high);
     if (x_low > x_high) return false;
     // Rounded without std::ceil and std::floor's long sequences on baseline x86-64, nor the
