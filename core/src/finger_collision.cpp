@@ -75,10 +75,11 @@ int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
     for (; x1 - x >= 8; x += 8) {
       std::uint64_t eight;
       std::memcpy(&eight, row + x, sizeof eight);
-      hits += lanes_set(nonzero_bytes(eight));
+      if (eight != 0) hits += lanes_set(nonzero_bytes(eight));
     }
     std::uint64_t eight;
     std::memcpy(&eight, row + x1 - 7, sizeof eight);
+    if (eight == 0) return hits;
     return hits + lanes_set(nonzero_bytes(eight) & lanes_from(x, x1));
   }
   for (; x + 8 <= x1 + 1; x += 8) {

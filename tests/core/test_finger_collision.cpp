@@ -194,35 +194,40 @@ TEST_CASE("a pad's hits are all counted, and pass any stop_after exactly when th
 TEST_CASE("a pad's rows of every length count each pixel once, whole words and the last eight") {
   // Pads along +y and -y, so a row spans the finger's width: widths from 1 to 40 px give rows
   // shorter than, exactly as long as and longer than whole eight-byte words, at every alignment,
-  // ending at x = 7 (the first row end whose last eight pixels lie in the frame) and beyond it.
-  Canvas mask(64, 40);
-  for (int y = 0; y < mask.height; ++y)
-    for (int x = 0; x < mask.width; ++x) mask.at(x, y) = ((x * 5 + y * 3) % 7 < 3) ? 2 : 0;
-  const ImageView view = mask.view();
+  // ending at x = 7 (the first row end whose last eight pixels lie in the frame) and beyond it;
+  // on a dense mask, and on a sparse one whose rows hold whole words of background between hits.
   long compared = 0;
-  for (int width = 1; width <= 40; ++width) {
-    PlannerConfig config;
-    config.gripper.finger_width_px = float(width) - 0.7f;  // row ends between pixel centres
-    const float near = config.contact_band_px - kFingerMarginPx;
-    const float far =
-        config.gripper.finger_depth_px + config.gripper.clearance_px + kFingerMarginPx;
-    const float half_width = 0.5f * config.gripper.finger_width_px + kFingerMarginPx;
-    for (float x = -3.0f; x < 67.0f; x += 0.5f)
-      for (const float sense : {1.0f, -1.0f}) {
-        const float y = 20.13f;
-        const float from = sense > 0 ? y + near : y - far, to = sense > 0 ? y + far : y - near;
-        int expected = 0;
-        for (int py = int(std::ceil(from)); py <= int(std::floor(to)); ++py)
-          for (int px = int(std::ceil(x - half_width)); px <= int(std::floor(x + half_width));
-               ++px)
-            expected += px < 0 || px >= view.width || mask.at(px, py) != 0;
-        INFO("width " << width << " contact x " << x << " outward y " << sense);
-        REQUIRE(finger_hits(view, {x, y}, {0.0f, sense}, {0.0f, 0.0f}, config, 1 << 30) ==
-                expected);
-        ++compared;
-      }
+  for (const int period : {7, 23}) {
+    Canvas mask(64, 40);
+    for (int y = 0; y < mask.height; ++y)
+      for (int x = 0; x < mask.width; ++x)
+        mask.at(x, y) = ((x * 5 + y * 3) % period < 3) ? 2 : 0;
+    const ImageView view = mask.view();
+    for (int width = 1; width <= 40; ++width) {
+      PlannerConfig config;
+      config.gripper.finger_width_px = float(width) - 0.7f;  // row ends between pixel centres
+      const float near = config.contact_band_px - kFingerMarginPx;
+      const float far =
+          config.gripper.finger_depth_px + config.gripper.clearance_px + kFingerMarginPx;
+      const float half_width = 0.5f * config.gripper.finger_width_px + kFingerMarginPx;
+      for (float x = -3.0f; x < 67.0f; x += 0.5f)
+        for (const float sense : {1.0f, -1.0f}) {
+          const float y = 20.13f;
+          const float from = sense > 0 ? y + near : y - far, to = sense > 0 ? y + far : y - near;
+          int expected = 0;
+          for (int py = int(std::ceil(from)); py <= int(std::floor(to)); ++py)
+            for (int px = int(std::ceil(x - half_width)); px <= int(std::floor(x + half_width));
+                 ++px)
+              expected += px < 0 || px >= view.width || mask.at(px, py) != 0;
+          INFO("period " << period << " width " << width << " contact x " << x << " outward y "
+                         << sense);
+          REQUIRE(finger_hits(view, {x, y}, {0.0f, sense}, {0.0f, 0.0f}, config, 1 << 30) ==
+                  expected);
+          ++compared;
+        }
+    }
   }
-  CHECK(compared > 5000);
+  CHECK(compared > 10000);
 }
 
 TEST_CASE("sliding finds the first free offset whichever pad it checks first") {
