@@ -71,7 +71,8 @@ int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
   if (kEightByteWordsAreNative && x1 >= 7) {
     // Whole words while more than eight pixels are left, then the eight pixels ending at x1,
     // less those before x already counted: no loop for a row of eight pixels or fewer (most of
-    // a pad's rows), and none the compiler unrolls or vectorises for pads' few words.
+    // a pad's rows), and none the compiler unrolls or vectorises for pads' few words. Most of a
+    // pad's words are background: those skip the lane count.
     for (; x1 - x >= 8; x += 8) {
       std::uint64_t eight;
       std::memcpy(&eight, row + x, sizeof eight);
