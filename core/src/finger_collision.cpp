@@ -86,7 +86,7 @@ int hits_in_row(const ImageView& mask, int y, int x0, int x1) {
   for (; x + 8 <= x1 + 1; x += 8) {
     std::uint64_t eight;
     std::memcpy(&eight, row + x, sizeof eight);
-    hits += lanes_set(nonzero_bytes(eight));
+    if (eight != 0) hits += lanes_set(nonzero_bytes(eight));
   }
   for (; x <= x1; ++x) hits += row[x] != kMaskBackground;
   return hits;
