@@ -25,6 +25,43 @@ ContactPair horizontal_pair(float x1, float x2, float y) {
   return c;
 }
 
+// Teeth, blobs and bars at every angle: pads meet obstacles at every position and rotation.
+Canvas teeth_and_blobs() {
+  Canvas canvas(400, 300);
+  canvas.fill_circle(200.0f, 150.0f, 60.0f);
+  for (int tooth = 0; tooth < 24; ++tooth) {
+    const float a = static_cast<float>(tooth) * 0.2618f;
+    canvas.fill_rectangle(200.0f + 75.0f * std::cos(a), 150.0f + 75.0f * std::sin(a), 30.0f,
+                          5.0f, a * 57.29578f);
+  }
+  for (int i = 0; i < 40; ++i)
+    canvas.fill_circle(20.0f + 9.3f * i, 20.0f + 6.1f * (i % 7), 2.5f + float(i % 3));
+  return canvas;
+}
+
+// Contact pairs of random direction, place and width over teeth_and_blobs(), the same for a
+// seed on every run.
+class RandomRays {
+ public:
+  explicit RandomRays(std::uint32_t seed) : state_(seed) {}
+  ContactPair next() {
+    const float angle = 6.2831853f * uniform();
+    ContactPair c = horizontal_pair(0.0f, 1.0f, 0.0f);
+    c.axis = {std::cos(angle), std::sin(angle)};
+    c.p1 = {30.0f + 340.0f * uniform(), 30.0f + 240.0f * uniform()};
+    c.width = 10.0f + 90.0f * uniform();
+    c.p2 = c.p1 + c.width * c.axis;
+    return c;
+  }
+
+ private:
+  float uniform() {  // xorshift32
+    state_ ^= state_ << 13, state_ ^= state_ >> 17, state_ ^= state_ << 5;
+    return static_cast<float>(state_ % 100000u) / 100000.0f;
+  }
+  std::uint32_t state_;
+};
+
 // A part between x = 100 and 140 and an obstacle just outside its left face.
 Canvas part_with_obstacle(float obstacle_y, float obstacle_height) {
   Canvas canvas(300, 200);
@@ -64,32 +101,12 @@ TEST_CASE("without off-centre fingers there is no slide to skip") {
 }
 
 TEST_CASE("the shortcut never rejects a candidate that sliding frees, on thousands of rays") {
-  // Teeth, blobs and bars at every angle: pads meet obstacles at every position and rotation.
-  Canvas canvas(400, 300);
-  canvas.fill_circle(200.0f, 150.0f, 60.0f);
-  for (int tooth = 0; tooth < 24; ++tooth) {
-    const float a = static_cast<float>(tooth) * 0.2618f;
-    canvas.fill_rectangle(200.0f + 75.0f * std::cos(a), 150.0f + 75.0f * std::sin(a), 30.0f,
-                          5.0f, a * 57.29578f);
-  }
-  for (int i = 0; i < 40; ++i)
-    canvas.fill_circle(20.0f + 9.3f * i, 20.0f + 6.1f * (i % 7), 2.5f + float(i % 3));
+  const Canvas canvas = teeth_and_blobs();
   PlannerConfig config;
-  std::uint32_t state = 12345u;
-  const auto next = [&state] {
-    state ^= state << 13, state ^= state >> 17, state ^= state << 5;
-    return static_cast<float>(state % 100000u) / 100000.0f;
-  };
+  RandomRays rays(12345u);
   int blocked = 0, freed_by_slide = 0;
   for (int trial = 0; trial < 20000; ++trial) {
-    const float angle = 6.2831853f * next();
-    const Point2f axis{std::cos(angle), std::sin(angle)};
-    const Point2f p1{30.0f + 340.0f * next(), 30.0f + 240.0f * next()};
-    ContactPair c = horizontal_pair(0.0f, 1.0f, 0.0f);
-    c.p1 = p1;
-    c.axis = axis;
-    c.width = 10.0f + 90.0f * next();
-    c.p2 = p1 + c.width * axis;
+    const ContactPair c = rays.next();
     float offset = 0.0f;
     const bool free = free_finger_offset(canvas.view(), c, config, true, offset);
     const bool shortcut = collides_at_every_offset(canvas.view(), c, config);
@@ -233,31 +250,14 @@ TEST_CASE("a pad's rows of every length count each pixel once, whole words and t
 TEST_CASE("sliding finds the first free offset whichever pad it checks first") {
   // free_finger_offset checks first the pad that collided at the previous offset: its answer
   // must stay the first offset, nearest first, at which fingers_collide finds both pads free.
-  Canvas canvas(400, 300);
-  canvas.fill_circle(200.0f, 150.0f, 60.0f);
-  for (int tooth = 0; tooth < 24; ++tooth) {
-    const float a = static_cast<float>(tooth) * 0.2618f;
-    canvas.fill_rectangle(200.0f + 75.0f * std::cos(a), 150.0f + 75.0f * std::sin(a), 30.0f,
-                          5.0f, a * 57.29578f);
-  }
-  for (int i = 0; i < 40; ++i)
-    canvas.fill_circle(20.0f + 9.3f * i, 20.0f + 6.1f * (i % 7), 2.5f + float(i % 3));
+  const Canvas canvas = teeth_and_blobs();
   const PlannerConfig config;
   const int allowed = allowed_finger_hits(config);
   const int widest = int(std::floor(max_finger_offset_px(config.gripper)));
-  std::uint32_t state = 777u;
-  const auto next = [&state] {
-    state ^= state << 13, state ^= state >> 17, state ^= state << 5;
-    return static_cast<float>(state % 100000u) / 100000.0f;
-  };
+  RandomRays rays(777u);
   int freed_after_p2_collided = 0;
   for (int trial = 0; trial < 10000; ++trial) {
-    const float angle = 6.2831853f * next();
-    ContactPair c = horizontal_pair(0.0f, 1.0f, 0.0f);
-    c.axis = {std::cos(angle), std::sin(angle)};
-    c.p1 = {30.0f + 340.0f * next(), 30.0f + 240.0f * next()};
-    c.width = 10.0f + 90.0f * next();
-    c.p2 = c.p1 + c.width * c.axis;
+    const ContactPair c = rays.next();
     bool expected_free = false, p2_collided = false;
     float expected = 0.0f;
     for (int step = 0; step <= 2 * widest && !expected_free; ++step) {
