@@ -25,6 +25,18 @@ ContactPair horizontal_pair(float x1, float x2, float y) {
   return c;
 }
 
+// The rectangle finger_hits counts, from the contact outwards: its near and far edges along
+// the axis and its half width across, each grown by the margin that takes partly covered
+// pixels in.
+struct PadReach {
+  float near, far, half_width;
+};
+PadReach pad_reach(const PlannerConfig& config) {
+  return {config.contact_band_px - kFingerMarginPx,
+          config.gripper.finger_depth_px + config.gripper.clearance_px + kFingerMarginPx,
+          0.5f * config.gripper.finger_width_px + kFingerMarginPx};
+}
+
 // Teeth, blobs and bars at every angle: pads meet obstacles at every position and rotation.
 Canvas teeth_and_blobs() {
   Canvas canvas(400, 300);
@@ -132,9 +144,7 @@ TEST_CASE("a pad counts every mask pixel in its rectangle, in every byte positio
     for (int x = 0; x < mask.width; ++x) mask.at(x, y) = ((x * 5 + y * 3) % 7 < 3) ? 2 : 0;
   const ImageView view = mask.view();
   const PlannerConfig config;
-  const float near = config.contact_band_px - kFingerMarginPx;
-  const float far = config.gripper.finger_depth_px + config.gripper.clearance_px + kFingerMarginPx;
-  const float half_width = 0.5f * config.gripper.finger_width_px + kFingerMarginPx;
+  const auto [near, far, half_width] = pad_reach(config);
   long compared = 0;
   for (float x = -6.13f; x < 46.0f; x += 0.37f)
     for (const float y : {3.21f, 14.61f, 27.4f})
@@ -163,9 +173,7 @@ TEST_CASE("a pad's hits are all counted, and pass any stop_after exactly when th
     for (int x = 0; x < mask.width; ++x) mask.at(x, y) = ((x * 3 + y * 7) % 11 < 2) ? 2 : 0;
   const ImageView view = mask.view();
   const PlannerConfig config;
-  const float near = config.contact_band_px - kFingerMarginPx;
-  const float far = config.gripper.finger_depth_px + config.gripper.clearance_px + kFingerMarginPx;
-  const float half_width = 0.5f * config.gripper.finger_width_px + kFingerMarginPx;
+  const auto [near, far, half_width] = pad_reach(config);
   // Every 15 degrees, and along the axes exactly and all but exactly (one slab then bounds a
   // row's ends alone: the other's are vast or absent).
   std::vector<Point2f> directions;
@@ -223,10 +231,7 @@ TEST_CASE("a pad's rows of every length count each pixel once, whole words and t
     for (int width = 1; width <= 40; ++width) {
       PlannerConfig config;
       config.gripper.finger_width_px = float(width) - 0.7f;  // row ends between pixel centres
-      const float near = config.contact_band_px - kFingerMarginPx;
-      const float far =
-          config.gripper.finger_depth_px + config.gripper.clearance_px + kFingerMarginPx;
-      const float half_width = 0.5f * config.gripper.finger_width_px + kFingerMarginPx;
+      const auto [near, far, half_width] = pad_reach(config);
       for (float x = -3.0f; x < 67.0f; x += 0.5f)
         for (const float sense : {1.0f, -1.0f}) {
           const float y = 20.13f;
