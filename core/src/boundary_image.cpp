@@ -43,21 +43,30 @@ std::uint64_t boundary_bits(const PartBits& bits, int y, int w) {
   return here & ~(left & right & up & down);
 }
 
-// Interior 255 where the mask holds the part, 0 elsewhere, in [x0, x1) of a row. The part is
-// the only odd mask value, so eight pixels at a time are their low bits times 255: a loop the
-// compiler cannot vectorise byte by byte, since the two rows might overlap.
-void copy_part(const std::uint8_t* mask_row, int x0, int x1, std::uint8_t* out) {
+// Eight interior bytes at x: 255 where the mask holds the part, else 0. The part is the only
+// odd mask value, so they are the mask's low bits times 255.
+void copy_eight(const std::uint8_t* mask_row, int x, std::uint8_t* out) {
   static_assert((kMaskPart & 1) == 1 && (kMaskObstacle & 1) == 0 && (kMaskBackground & 1) == 0,
                 "copy_part reads the part from bit 0 of the mask");
   constexpr std::uint64_t kLowBits = 0x0101010101010101ull;
-  int x = x0;
-  for (; x + 8 <= x1; x += 8) {
-    std::uint64_t word;
-    std::memcpy(&word, mask_row + x, 8);
-    word = (word & kLowBits) * 0xFF;
-    std::memcpy(out + x, &word, 8);
+  std::uint64_t word;
+  std::memcpy(&word, mask_row + x, 8);
+  word = (word & kLowBits) * 0xFF;
+  std::memcpy(out + x, &word, 8);
+}
+
+// Interior 255 where the mask holds the part, 0 elsewhere, in [x0, x1) of a row, eight pixels
+// at a time: a loop the compiler cannot vectorise byte by byte, since the two rows might
+// overlap. A span not a multiple of eight ends with the eight pixels before x1, which rewrites
+// a few of them with the bytes they already hold.
+void copy_part(const std::uint8_t* mask_row, int x0, int x1, std::uint8_t* out) {
+  if (x1 - x0 < 8) {
+    for (int x = x0; x < x1; ++x) out[x] = mask_row[x] == kMaskPart ? 255 : 0;
+    return;
   }
-  for (; x < x1; ++x) out[x] = mask_row[x] == kMaskPart ? 255 : 0;
+  int x = x0;
+  for (; x + 8 <= x1; x += 8) copy_eight(mask_row, x, out);
+  if (x < x1) copy_eight(mask_row, x1 - 8, out);
 }
 
 // Boundary pixels of the part, counted on the packed bits before any normal is computed, so

@@ -8,7 +8,7 @@ add_executable(quadgrasp_core_tests
   test_median_filter.cpp test_next_level_check.cpp test_surface_normal.cpp
   test_interior_blocks.cpp test_bits_set.cpp test_midline_contacts.cpp
   test_round_half_away.cpp test_spread_cache.cpp test_normal_probes.cpp
-  test_larger_angle.cpp)
+  test_larger_angle.cpp test_boundary_interior.cpp)
 target_link_libraries(quadgrasp_core_tests PRIVATE quadgrasp_test_parts quadgrasp_test_main)
 # The limits tests drive the candidate store and its selection directly.
 target_include_directories(quadgrasp_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
