@@ -45,15 +45,10 @@ void span_of_slab(const SlabRows& slab, float y, float& x_low, float& x_high) {
   x_high = (rest + slab.to_high) / slab.axis_x;
 }
 
-// That range narrowed to where a slab holds on row y as well.
+// That range narrowed to where a slab holds on row y as well (empty stays empty).
 void narrow_to_slab(const SlabRows& slab, float y, float& x_low, float& x_high) {
-  const float rest = slab.centre - y * slab.axis_y;  // the slab for x * axis.x
-  if (slab.axis_x == 0.0f) {
-    if (std::fabs(rest) > slab.half_extent) x_low = 1.0f, x_high = 0.0f;
-    return;
-  }
-  const float low = (rest + slab.to_low) / slab.axis_x;
-  const float high = (rest + slab.to_high) / slab.axis_x;
+  float low, high;
+  span_of_slab(slab, y, low, high);
   // Not fmax/fmin: without -ffast-math they are library calls, and nothing here is NaN.
   if (low > x_low) x_low = low;
   if (high < x_high) x_high = high;
@@ -141,22 +136,14 @@ int allowed_finger_hits(const PlannerConfig& config) {
   return area > 0.0f ? static_cast<int>(config.collision_tolerance * area) : 0;
 }
 
-bool fingers_collide(const ImageView& mask, const ContactPair& c, const PlannerConfig& config,
-                     float offset_px) {
-  const int allowed = allowed_finger_hits(config);
-  const Point2f shift = offset_px * Point2f{-c.axis.y, c.axis.x};
-  return finger_hits(mask, c.p1, -1.0f * c.axis, shift, config, allowed) > allowed ||
-         finger_hits(mask, c.p2, c.axis, shift, config, allowed) > allowed;
-}
-
 namespace {
 
-// fingers_collide, the pad at p2 checked first when `p2_first`, which is left saying which pad
-// collided: a pad slid by a pixel mostly collides where it collided before, and checking it
-// first skips the other pad's whole count when that one is free. Either order gives the same
-// answer.
-bool slid_fingers_collide(const ImageView& mask, const ContactPair& c,
-                          const PlannerConfig& config, float offset_px, bool& p2_first) {
+// Whether either pad collides at `offset_px`, the pad at p2 checked first when `p2_first`,
+// which is left saying which pad collided: a pad slid by a pixel mostly collides where it
+// collided before, and checking it first skips the other pad's whole count when that one is
+// free. Either order gives the same answer.
+bool pads_collide(const ImageView& mask, const ContactPair& c, const PlannerConfig& config,
+                  float offset_px, bool& p2_first) {
   const int allowed = allowed_finger_hits(config);
   const Point2f shift = offset_px * Point2f{-c.axis.y, c.axis.x};
   const auto collides = [&](bool p2) {
@@ -171,6 +158,12 @@ bool slid_fingers_collide(const ImageView& mask, const ContactPair& c,
 
 }  // namespace
 
+bool fingers_collide(const ImageView& mask, const ContactPair& c, const PlannerConfig& config,
+                     float offset_px) {
+  bool p2_first = false;
+  return pads_collide(mask, c, config, offset_px, p2_first);
+}
+
 bool free_finger_offset(const ImageView& mask, const ContactPair& c, const PlannerConfig& config,
                         bool slide, float& offset_px) {
   const float reach =
@@ -179,7 +172,7 @@ bool free_finger_offset(const ImageView& mask, const ContactPair& c, const Plann
   bool p2_first = false;
   for (int step = 0; step <= 2 * widest; ++step) {
     const float offset = static_cast<float>(step % 2 ? (step + 1) / 2 : -(step / 2));
-    if (!slid_fingers_collide(mask, c, config, offset, p2_first)) {
+    if (!pads_collide(mask, c, config, offset, p2_first)) {
       offset_px = offset;
       return true;
     }
