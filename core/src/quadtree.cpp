@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "byte_lanes.hpp"
 #include "quadgrasp/search_limits.hpp"
 
 namespace quadgrasp {
@@ -84,8 +85,8 @@ int run_middles(const MidlineMarks& marks, int begin, int end, const std::uint32
 int run_middles(ShortMidlineMarks marks, const std::uint32_t* index_at, int crossing,
                 std::uint32_t* out, int written) {
   while (marks.bits) {
-    const int start = __builtin_ctzll(marks.bits);
-    const int length = __builtin_ctzll(~(marks.bits >> start));
+    const int start = lowest_set_bit(marks.bits);
+    const int length = lowest_set_bit(~(marks.bits >> start));  // bit 63 is clear: not 0
     const int middle = marks.origin + start + (length - 1) / 2;
     written = append_middle(middle, index_at, crossing, out, written);
     marks.bits &= marks.bits + (std::uint64_t(1) << start);  // the carry clears the run
