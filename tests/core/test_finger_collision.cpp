@@ -37,6 +37,22 @@ PadReach pad_reach(const PlannerConfig& config) {
           0.5f * config.gripper.finger_width_px + kFingerMarginPx};
 }
 
+// A mask whose non-background pixels (value 2, an obstacle's) follow no byte pattern: pixel
+// (x, y) is set where (x * step_x + y * step_y) % period < set.
+Canvas scattered_mask(int width, int height, int step_x, int step_y, int period, int set) {
+  Canvas mask(width, height);
+  for (int y = 0; y < mask.height; ++y)
+    for (int x = 0; x < mask.width; ++x)
+      mask.at(x, y) = ((x * step_x + y * step_y) % period < set) ? 2 : 0;
+  return mask;
+}
+
+// Whether a pad counts pixel (px, py): off the frame (unseen space is not free), or not
+// background.
+bool counted(const Canvas& mask, int px, int py) {
+  return px < 0 || py < 0 || px >= mask.width || py >= mask.height || mask.view().at(px, py) != 0;
+}
+
 // Teeth, blobs and bars at every angle: pads meet obstacles at every position and rotation.
 Canvas teeth_and_blobs() {
   Canvas canvas(400, 300);
@@ -139,9 +155,7 @@ TEST_CASE("a pad counts every mask pixel in its rectangle, in every byte positio
   // pixels follow no byte pattern: the count must be the pixels whose centres the rectangle
   // holds, off-frame ones included (also of pads wholly beside the frame), whatever the row's
   // length and alignment in eight bytes.
-  Canvas mask(40, 30);
-  for (int y = 0; y < mask.height; ++y)
-    for (int x = 0; x < mask.width; ++x) mask.at(x, y) = ((x * 5 + y * 3) % 7 < 3) ? 2 : 0;
+  const Canvas mask = scattered_mask(40, 30, 5, 3, 7, 3);
   const ImageView view = mask.view();
   const PlannerConfig config;
   const auto [near, far, half_width] = pad_reach(config);
@@ -155,8 +169,7 @@ TEST_CASE("a pad counts every mask pixel in its rectangle, in every byte positio
         int expected = 0;
         for (int py = int(std::ceil(y - half_width)); py <= int(std::floor(y + half_width)); ++py)
           for (int px = int(std::ceil(from)); px <= int(std::floor(to)); ++px)
-            expected += px < 0 || py < 0 || px >= view.width || py >= view.height ||
-                        mask.at(px, py) != 0;
+            expected += counted(mask, px, py);
         INFO("contact " << x << "," << y << " outward " << sense);
         REQUIRE(finger_hits(view, {x, y}, {sense, 0.0f}, {0.0f, 0.0f}, config, 1 << 30) ==
                 expected);
@@ -168,9 +181,7 @@ TEST_CASE("a pad counts every mask pixel in its rectangle, in every byte positio
 TEST_CASE("a pad's hits are all counted, and pass any stop_after exactly when their total does") {
   // The rows are counted from both ends inwards: every direction, up and down the frame, with
   // an odd or even number of rows, must still count each row once.
-  Canvas mask(60, 50);
-  for (int y = 0; y < mask.height; ++y)
-    for (int x = 0; x < mask.width; ++x) mask.at(x, y) = ((x * 3 + y * 7) % 11 < 2) ? 2 : 0;
+  const Canvas mask = scattered_mask(60, 50, 3, 7, 11, 2);
   const ImageView view = mask.view();
   const PlannerConfig config;
   const auto [near, far, half_width] = pad_reach(config);
@@ -200,9 +211,7 @@ TEST_CASE("a pad's hits are all counted, and pass any stop_after exactly when th
           const float along = std::fabs(dot(d, outward)) - 0.5f * (far - near);
           const float across = std::fabs(dot(d, sideways)) - half_width;
           if (std::fabs(along) < 1e-3f || std::fabs(across) < 1e-3f) undecided = true;
-          if (along <= 0.0f && across <= 0.0f)
-            expected += px < 0 || py < 0 || px >= view.width || py >= view.height ||
-                        mask.at(px, py) != 0;
+          if (along <= 0.0f && across <= 0.0f) expected += counted(mask, px, py);
         }
       if (undecided) continue;  // rounding decides there
       INFO("contact " << contact.x << "," << contact.y << " angle " << angle);
@@ -223,10 +232,7 @@ TEST_CASE("a pad's rows of every length count each pixel once, whole words and t
   // on a dense mask, and on a sparse one whose rows hold whole words of background between hits.
   long compared = 0;
   for (const int period : {7, 23}) {
-    Canvas mask(64, 40);
-    for (int y = 0; y < mask.height; ++y)
-      for (int x = 0; x < mask.width; ++x)
-        mask.at(x, y) = ((x * 5 + y * 3) % period < 3) ? 2 : 0;
+    const Canvas mask = scattered_mask(64, 40, 5, 3, period, 3);
     const ImageView view = mask.view();
     for (int width = 1; width <= 40; ++width) {
       PlannerConfig config;
@@ -240,7 +246,7 @@ TEST_CASE("a pad's rows of every length count each pixel once, whole words and t
           for (int py = int(std::ceil(from)); py <= int(std::floor(to)); ++py)
             for (int px = int(std::ceil(x - half_width)); px <= int(std::floor(x + half_width));
                  ++px)
-              expected += px < 0 || px >= view.width || mask.at(px, py) != 0;
+              expected += counted(mask, px, py);
           INFO("period " << period << " width " << width << " contact x " << x << " outward y "
                          << sense);
           REQUIRE(finger_hits(view, {x, y}, {0.0f, sense}, {0.0f, 0.0f}, config, 1 << 30) ==
